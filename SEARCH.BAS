@@ -270,10 +270,12 @@ DECLARE SUB CfgDefaults ()
 ' the mean of enough conversions to last one flicker period of the room
 ' lights, and the acknowledgment is polled after every block.  Where the
 ' arm was at each block is worked out afterwards from the block's place
-' in its segment (SkReadingFraction!).  Sweeps always run towards larger
-' azimuth or elevation: gear backlash then offsets every sweep the same
-' way, and the final approach is made in the same direction so that the
-' offset cancels.
+' in its segment (SkReadingFraction!).  Sweeps that locate the point run
+' towards larger azimuth or smaller elevation, and so does the final
+' approach: every joint then moves in its positive direction (Table A-1:
+' counterclockwise, bending downward), the way the calibration left its
+' gear slack taken up (MAIN.BAS).  The hand arrives where the sweeps saw
+' the peak, and the registers agree with the arm about where that is.
 '
 ' Phases.  1, first light: an azimuth sweep across the whole range at
 ' the small radius SCANRADIUS, where the LEDs are seen from up to about
@@ -541,6 +543,8 @@ CONST ROBAUTOSPEED = -1
 ' No-slip rates from Appendix A's sp paragraph (half-steps/s): 400 with no
 ' load (sp 238 by its words; the formula gives 423.5 there, so the slower
 ' figure is the safe one), 206 with 8 oz and 99 with the rated 16 oz.
+' "Heavy objects must be lifted slowly": these bind the shoulder, which
+' lifts the load; every motor keeps under the 400.
 CONST ROBNOSLIPEMPTY = 400
 CONST ROBNOSLIPHALF = 206
 CONST ROBNOSLIPFULL = 99
@@ -557,6 +561,11 @@ CONST ROBELBOWNOLOAD = .82
 CONST ROBELBOWFULLLOAD = .23
 CONST ROBWRISTNOLOAD = 2.02
 CONST ROBWRISTFULLLOAD = 1.31
+' Between no load and full load a joint's no-slip speed falls as Appendix
+' A's figures do: at half load by this share of its whole drop (0.645 from
+' its 400, 206 and 99 half-steps/s; 0.654 from the rates of its sp codes
+' 238, 221 and 183), rounded up to stay on the safe side of both.
+CONST ROBHALFLOADDROP = .66
 
 ' Acknowledgments (Appendix A).
 CONST ROBACKREFUSED = 0
@@ -710,8 +719,9 @@ CONST SWBAUD = 9600
 CONST SWPARSESEC = .002
 CONST SWACKCHARS = 2
 ' The final approach: the last move comes from this much lower azimuth
-' and elevation (degrees), the direction every sweep moved in.
-CONST SWAPPROACHDEG = 1.5
+' and higher elevation (degrees), the way the sweeps moved; enough for
+' every joint to take up its gear slack (the wrist: 13 half-steps).
+CONST SWAPPROACHDEG = 3
 CONST SWFULLSCALE = 4095
 ' Climb sweeps stay within this azimuth (the base stops at 90), and
 ' between these elevations (below, the hand would near the table; above,
@@ -1742,12 +1752,19 @@ FUNCTION RobIsInteger% (text$)
     RobIsInteger% = -1
 END FUNCTION
 
-' A joint's no-slip half-steps per second with the load carried, along a
-' straight line from the no-load to the full-load figure of the table.
+' A joint's no-slip half-steps per second with the load carried: from the
+' no-load towards the full-load figure of the table, falling with the load
+' the way Appendix A's figures fall (ROBHALFLOADDROP at half load, the
+' rest of the drop over the second half).
 FUNCTION RobJointRate! (noLoadRadPerSec!, fullLoadRadPerSec!, stepsPerRad!)
-    DIM radPerSec!
-    radPerSec! = noLoadRadPerSec! + (fullLoadRadPerSec! - noLoadRadPerSec!) * Robot.LoadOz / ROBFULLLOAD
-    RobJointRate! = radPerSec! * ABS(stepsPerRad!)
+    DIM share!, drop!
+    share! = Robot.LoadOz / ROBFULLLOAD
+    IF share! <= .5 THEN
+        drop! = 2 * ROBHALFLOADDROP * share!
+    ELSE
+        drop! = ROBHALFLOADDROP + (1 - ROBHALFLOADDROP) * (share! - .5) / .5
+    END IF
+    RobJointRate! = (noLoadRadPerSec! - (noLoadRadPerSec! - fullLoadRadPerSec!) * drop!) * ABS(stepsPerRad!)
 END FUNCTION
 
 ' Lowers rate! to a joint's no-slip rate when that joint moves.
@@ -2009,10 +2026,14 @@ FUNCTION RobRun% (stepNumber%)
 END FUNCTION
 
 ' The fastest speed code that keeps every motor moving in moveSteps under
-' its no-slip rate for the load carried (see RobSetLoad%).
+' its no-slip rate for the load carried (see RobSetLoad%): Appendix A's
+' 400 half-steps/s for all, its load figures for the shoulder, and the
+' joint table's speeds for each joint.  A base sweep with 8 oz in the hand
+' may so run at twice the speed of a lift.
 FUNCTION RobSafeSpeed% (moveSteps AS StepRecord)
     DIM rate!, sp%
-    rate! = RobNoSlipRate!
+    rate! = ROBNOSLIPEMPTY
+    IF moveSteps.J2 <> 0 THEN rate! = RobNoSlipRate!
     RobLimitRate rate!, moveSteps.J1 <> 0, ROBBASENOLOAD, ROBBASEFULLLOAD, KINSTEPSBASE
     RobLimitRate rate!, moveSteps.J2 <> 0, ROBSHOULDERNOLOAD, ROBSHOULDERFULLLOAD, KINSTEPSSHOULDER
     RobLimitRate rate!, moveSteps.J3 <> 0, ROBELBOWNOLOAD, ROBELBOWFULLLOAD, KINSTEPSELBOW
@@ -2317,12 +2338,12 @@ END FUNCTION
 '==== LIB/SWEEP.BAS: SUBs and FUNCTIONs ====
 
 ' Phase 3: the point is on the reach shell at (az!, el!).  Goes to a pose
-' a little lower in azimuth and elevation there, then to the point, so
-' every joint ends moving the way it moved in the sweeps.
+' a little lower in azimuth and higher in elevation there, then to the
+' point, so every joint ends moving the way it moved in the sweeps.
 FUNCTION SwApproach% (az!, el!)
     DIM status%
     SwShow "approach"
-    status% = SwGoTo%(az! - SWAPPROACHDEG, el! - SWAPPROACHDEG, Setting.Reach)
+    status% = SwGoTo%(az! - SWAPPROACHDEG, el! + SWAPPROACHDEG, Setting.Reach)
     IF status% = ROBOK THEN status% = SwGoTo%(az!, el!, Setting.Reach)
     SwApproach% = status%
 END FUNCTION
@@ -2394,7 +2415,7 @@ FUNCTION SwClimb% (az!, el!, confirmed%)
         END IF
         tries% = 0
         DO
-            status% = SwLine%(az!, el! - halfWidth!, az!, el! + halfWidth!, radius!, sp%, newAz!, newEl!)
+            status% = SwLine%(az!, el! + halfWidth!, az!, el! - halfWidth!, radius!, sp%, newAz!, newEl!)
             IF status% <> ROBOK THEN
                 SwClimb% = status%
                 EXIT FUNCTION
@@ -2466,13 +2487,13 @@ FUNCTION SwFirstLight% (row%, found%, az!, el!)
     END IF
 
     SwShow "first light: elevation sweep"
-    status% = SwGoTo%(az!, lowest! - SWELEVBELOW, Setting.ScanRadius)
+    status% = SwGoTo%(az!, Setting.ElMax + SWELEVMARGIN, Setting.ScanRadius)
     IF status% <> ROBOK THEN
         SwFirstLight% = status%
         EXIT FUNCTION
     END IF
     SwBegin
-    status% = SwSweepTo%(az!, Setting.ElMax + SWELEVMARGIN, Setting.ScanRadius, ROBAUTOSPEED, SWSEGMENTDEG, -1)
+    status% = SwSweepTo%(az!, lowest! - SWELEVBELOW, Setting.ScanRadius, ROBAUTOSPEED, SWSEGMENTDEG, -1)
     IF status% <> ROBOK THEN
         SwFirstLight% = status%
         EXIT FUNCTION
@@ -2744,7 +2765,10 @@ END FUNCTION
 ' Home pose and registers: either the operator says the arm is already
 ' calibrated (the registers read at start are trusted), or the arm goes
 ' into TRAIN mode for the operator to jog it to the home pose with the
-' pendant, and @RESET makes that pose zero.
+' pendant, and @RESET makes that pose zero.  Each joint is to arrive at
+' home moving in its positive direction (Table A-1), so that its gear
+' slack is taken up the way every later sweep and approach moves
+' (SWEEP.BAS): backlash then costs nothing in the coordinates shown.
 FUNCTION Calibrate% ()
     DIM k$, status%
     PRINT
@@ -2755,7 +2779,9 @@ FUNCTION Calibrate% ()
         Calibrate% = ROBOK
         EXIT FUNCTION
     END IF
-    PRINT "TRAIN mode: jog the arm to the home pose with the pendant, then press MODE."
+    PRINT "TRAIN mode: jog the arm to the home pose with the pendant, finishing each"
+    PRINT "joint with a key of the top row (1-5: base counterclockwise, shoulder, elbow"
+    PRINT "and pitch down), then press MODE."
     status% = RobTrain%(Setting.TrainSpeed, TRAINSECONDS)
     IF status% = ROBOK THEN status% = RobReset%
     IF status% = ROBOK THEN PRINT "Calibrated: the registers are zero at the home pose."

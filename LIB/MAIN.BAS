@@ -131,7 +131,10 @@ END FUNCTION
 ' Home pose and registers: either the operator says the arm is already
 ' calibrated (the registers read at start are trusted), or the arm goes
 ' into TRAIN mode for the operator to jog it to the home pose with the
-' pendant, and @RESET makes that pose zero.
+' pendant, and @RESET makes that pose zero.  Each joint is to arrive at
+' home moving in its positive direction (Table A-1), so that its gear
+' slack is taken up the way every later sweep and approach moves
+' (SWEEP.BAS): backlash then costs nothing in the coordinates shown.
 FUNCTION Calibrate% ()
     DIM k$, status%
     PRINT
@@ -142,7 +145,9 @@ FUNCTION Calibrate% ()
         Calibrate% = ROBOK
         EXIT FUNCTION
     END IF
-    PRINT "TRAIN mode: jog the arm to the home pose with the pendant, then press MODE."
+    PRINT "TRAIN mode: jog the arm to the home pose with the pendant, finishing each"
+    PRINT "joint with a key of the top row (1-5: base counterclockwise, shoulder, elbow"
+    PRINT "and pitch down), then press MODE."
     status% = RobTrain%(Setting.TrainSpeed, TRAINSECONDS)
     IF status% = ROBOK THEN status% = RobReset%
     IF status% = ROBOK THEN PRINT "Calibrated: the registers are zero at the home pose."

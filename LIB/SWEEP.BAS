@@ -16,10 +16,12 @@
 ' the mean of enough conversions to last one flicker period of the room
 ' lights, and the acknowledgment is polled after every block.  Where the
 ' arm was at each block is worked out afterwards from the block's place
-' in its segment (SkReadingFraction!).  Sweeps always run towards larger
-' azimuth or elevation: gear backlash then offsets every sweep the same
-' way, and the final approach is made in the same direction so that the
-' offset cancels.
+' in its segment (SkReadingFraction!).  Sweeps that locate the point run
+' towards larger azimuth or smaller elevation, and so does the final
+' approach: every joint then moves in its positive direction (Table A-1:
+' counterclockwise, bending downward), the way the calibration left its
+' gear slack taken up (MAIN.BAS).  The hand arrives where the sweeps saw
+' the peak, and the registers agree with the arm about where that is.
 '
 ' Phases.  1, first light: an azimuth sweep across the whole range at
 ' the small radius SCANRADIUS, where the LEDs are seen from up to about
@@ -92,8 +94,9 @@ CONST SWBAUD = 9600
 CONST SWPARSESEC = .002
 CONST SWACKCHARS = 2
 ' The final approach: the last move comes from this much lower azimuth
-' and elevation (degrees), the direction every sweep moved in.
-CONST SWAPPROACHDEG = 1.5
+' and higher elevation (degrees), the way the sweeps moved; enough for
+' every joint to take up its gear slack (the wrist: 13 half-steps).
+CONST SWAPPROACHDEG = 3
 CONST SWFULLSCALE = 4095
 ' Climb sweeps stay within this azimuth (the base stops at 90), and
 ' between these elevations (below, the hand would near the table; above,
@@ -139,12 +142,12 @@ DIM SHARED SegToEl(1 TO SWMAXSEGMENTS) AS SINGLE
 DIM SHARED SwMessageText AS STRING
 
 ' Phase 3: the point is on the reach shell at (az!, el!).  Goes to a pose
-' a little lower in azimuth and elevation there, then to the point, so
-' every joint ends moving the way it moved in the sweeps.
+' a little lower in azimuth and higher in elevation there, then to the
+' point, so every joint ends moving the way it moved in the sweeps.
 FUNCTION SwApproach% (az!, el!)
     DIM status%
     SwShow "approach"
-    status% = SwGoTo%(az! - SWAPPROACHDEG, el! - SWAPPROACHDEG, Setting.Reach)
+    status% = SwGoTo%(az! - SWAPPROACHDEG, el! + SWAPPROACHDEG, Setting.Reach)
     IF status% = ROBOK THEN status% = SwGoTo%(az!, el!, Setting.Reach)
     SwApproach% = status%
 END FUNCTION
@@ -216,7 +219,7 @@ FUNCTION SwClimb% (az!, el!, confirmed%)
         END IF
         tries% = 0
         DO
-            status% = SwLine%(az!, el! - halfWidth!, az!, el! + halfWidth!, radius!, sp%, newAz!, newEl!)
+            status% = SwLine%(az!, el! + halfWidth!, az!, el! - halfWidth!, radius!, sp%, newAz!, newEl!)
             IF status% <> ROBOK THEN
                 SwClimb% = status%
                 EXIT FUNCTION
@@ -288,13 +291,13 @@ FUNCTION SwFirstLight% (row%, found%, az!, el!)
     END IF
 
     SwShow "first light: elevation sweep"
-    status% = SwGoTo%(az!, lowest! - SWELEVBELOW, Setting.ScanRadius)
+    status% = SwGoTo%(az!, Setting.ElMax + SWELEVMARGIN, Setting.ScanRadius)
     IF status% <> ROBOK THEN
         SwFirstLight% = status%
         EXIT FUNCTION
     END IF
     SwBegin
-    status% = SwSweepTo%(az!, Setting.ElMax + SWELEVMARGIN, Setting.ScanRadius, ROBAUTOSPEED, SWSEGMENTDEG, -1)
+    status% = SwSweepTo%(az!, lowest! - SWELEVBELOW, Setting.ScanRadius, ROBAUTOSPEED, SWSEGMENTDEG, -1)
     IF status% <> ROBOK THEN
         SwFirstLight% = status%
         EXIT FUNCTION

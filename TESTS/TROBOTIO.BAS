@@ -274,6 +274,8 @@ CONST ROBAUTOSPEED = -1
 ' No-slip rates from Appendix A's sp paragraph (half-steps/s): 400 with no
 ' load (sp 238 by its words; the formula gives 423.5 there, so the slower
 ' figure is the safe one), 206 with 8 oz and 99 with the rated 16 oz.
+' "Heavy objects must be lifted slowly": these bind the shoulder, which
+' lifts the load; every motor keeps under the 400.
 CONST ROBNOSLIPEMPTY = 400
 CONST ROBNOSLIPHALF = 206
 CONST ROBNOSLIPFULL = 99
@@ -290,6 +292,11 @@ CONST ROBELBOWNOLOAD = .82
 CONST ROBELBOWFULLLOAD = .23
 CONST ROBWRISTNOLOAD = 2.02
 CONST ROBWRISTFULLLOAD = 1.31
+' Between no load and full load a joint's no-slip speed falls as Appendix
+' A's figures do: at half load by this share of its whole drop (0.645 from
+' its 400, 206 and 99 half-steps/s; 0.654 from the rates of its sp codes
+' 238, 221 and 183), rounded up to stay on the safe side of both.
+CONST ROBHALFLOADDROP = .66
 
 ' Acknowledgments (Appendix A).
 CONST ROBACKREFUSED = 0
@@ -753,12 +760,19 @@ FUNCTION RobIsInteger% (text$)
     RobIsInteger% = -1
 END FUNCTION
 
-' A joint's no-slip half-steps per second with the load carried, along a
-' straight line from the no-load to the full-load figure of the table.
+' A joint's no-slip half-steps per second with the load carried: from the
+' no-load towards the full-load figure of the table, falling with the load
+' the way Appendix A's figures fall (ROBHALFLOADDROP at half load, the
+' rest of the drop over the second half).
 FUNCTION RobJointRate! (noLoadRadPerSec!, fullLoadRadPerSec!, stepsPerRad!)
-    DIM radPerSec!
-    radPerSec! = noLoadRadPerSec! + (fullLoadRadPerSec! - noLoadRadPerSec!) * Robot.LoadOz / ROBFULLLOAD
-    RobJointRate! = radPerSec! * ABS(stepsPerRad!)
+    DIM share!, drop!
+    share! = Robot.LoadOz / ROBFULLLOAD
+    IF share! <= .5 THEN
+        drop! = 2 * ROBHALFLOADDROP * share!
+    ELSE
+        drop! = ROBHALFLOADDROP + (1 - ROBHALFLOADDROP) * (share! - .5) / .5
+    END IF
+    RobJointRate! = (noLoadRadPerSec! - (noLoadRadPerSec! - fullLoadRadPerSec!) * drop!) * ABS(stepsPerRad!)
 END FUNCTION
 
 ' Lowers rate! to a joint's no-slip rate when that joint moves.
@@ -1020,10 +1034,14 @@ FUNCTION RobRun% (stepNumber%)
 END FUNCTION
 
 ' The fastest speed code that keeps every motor moving in moveSteps under
-' its no-slip rate for the load carried (see RobSetLoad%).
+' its no-slip rate for the load carried (see RobSetLoad%): Appendix A's
+' 400 half-steps/s for all, its load figures for the shoulder, and the
+' joint table's speeds for each joint.  A base sweep with 8 oz in the hand
+' may so run at twice the speed of a lift.
 FUNCTION RobSafeSpeed% (moveSteps AS StepRecord)
     DIM rate!, sp%
-    rate! = RobNoSlipRate!
+    rate! = ROBNOSLIPEMPTY
+    IF moveSteps.J2 <> 0 THEN rate! = RobNoSlipRate!
     RobLimitRate rate!, moveSteps.J1 <> 0, ROBBASENOLOAD, ROBBASEFULLLOAD, KINSTEPSBASE
     RobLimitRate rate!, moveSteps.J2 <> 0, ROBSHOULDERNOLOAD, ROBSHOULDERFULLLOAD, KINSTEPSSHOULDER
     RobLimitRate rate!, moveSteps.J3 <> 0, ROBELBOWNOLOAD, ROBELBOWFULLLOAD, KINSTEPSELBOW
@@ -1360,6 +1378,20 @@ SUB TestSpeeds
     CALL Check(RobStepRate!(RobSafeSpeed%(moveSteps)) <= 206, "8 oz: under 206 half-steps/s")
     CALL Check(RobSetLoad%(16) = ROBOK, "16 oz load")
     CALL Check(RobSafeSpeed%(moveSteps) = 182, "16 oz: sp 182, got" + STR$(RobSafeSpeed%(moveSteps)))
+    ' The load binds the lifting shoulder; the base and the wrist keep
+    ' their own, faster table speeds.
+    moveSteps.J2 = 0
+    moveSteps.J4 = 50
+    CALL Check(RobSafeSpeed%(moveSteps) = 232, "16 oz, wrist only: sp 232 (1.31 rad/s), got" + STR$(RobSafeSpeed%(moveSteps)))
+    CALL Check(RobStepRate!(RobSafeSpeed%(moveSteps)) <= 1.31 * 244.4, "16 oz, wrist only: under the table's 1.31 rad/s")
+    CALL Check(RobSetLoad%(8) = ROBOK, "8 oz load again")
+    moveSteps.J4 = 0
+    moveSteps.J1 = 500
+    CALL Check(RobSafeSpeed%(moveSteps) = 237, "8 oz, base only: sp 237, got" + STR$(RobSafeSpeed%(moveSteps)))
+    moveSteps.J2 = 1
+    CALL Check(RobSafeSpeed%(moveSteps) = 220, "8 oz, base and a little shoulder: sp 220, got" + STR$(RobSafeSpeed%(moveSteps)))
+    moveSteps.J1 = 0
+    moveSteps.J2 = 100
     CALL Check(RobSetLoad%(17) = ROBBADARGUMENT, "17 oz is over the rating")
     CALL Check(RobSetLoad%(0) = ROBOK, "back to no load")
     CALL CheckNear(CDBL(RobMoveSeconds!(200, moveSteps)), 100 / RobStepRate!(200), .001#, "move time of the longest motor")

@@ -269,6 +269,8 @@ CONST ROBAUTOSPEED = -1
 ' No-slip rates from Appendix A's sp paragraph (half-steps/s): 400 with no
 ' load (sp 238 by its words; the formula gives 423.5 there, so the slower
 ' figure is the safe one), 206 with 8 oz and 99 with the rated 16 oz.
+' "Heavy objects must be lifted slowly": these bind the shoulder, which
+' lifts the load; every motor keeps under the 400.
 CONST ROBNOSLIPEMPTY = 400
 CONST ROBNOSLIPHALF = 206
 CONST ROBNOSLIPFULL = 99
@@ -285,6 +287,11 @@ CONST ROBELBOWNOLOAD = .82
 CONST ROBELBOWFULLLOAD = .23
 CONST ROBWRISTNOLOAD = 2.02
 CONST ROBWRISTFULLLOAD = 1.31
+' Between no load and full load a joint's no-slip speed falls as Appendix
+' A's figures do: at half load by this share of its whole drop (0.645 from
+' its 400, 206 and 99 half-steps/s; 0.654 from the rates of its sp codes
+' 238, 221 and 183), rounded up to stay on the safe side of both.
+CONST ROBHALFLOADDROP = .66
 
 ' Acknowledgments (Appendix A).
 CONST ROBACKREFUSED = 0
@@ -751,12 +758,19 @@ FUNCTION RobIsInteger% (text$)
     RobIsInteger% = -1
 END FUNCTION
 
-' A joint's no-slip half-steps per second with the load carried, along a
-' straight line from the no-load to the full-load figure of the table.
+' A joint's no-slip half-steps per second with the load carried: from the
+' no-load towards the full-load figure of the table, falling with the load
+' the way Appendix A's figures fall (ROBHALFLOADDROP at half load, the
+' rest of the drop over the second half).
 FUNCTION RobJointRate! (noLoadRadPerSec!, fullLoadRadPerSec!, stepsPerRad!)
-    DIM radPerSec!
-    radPerSec! = noLoadRadPerSec! + (fullLoadRadPerSec! - noLoadRadPerSec!) * Robot.LoadOz / ROBFULLLOAD
-    RobJointRate! = radPerSec! * ABS(stepsPerRad!)
+    DIM share!, drop!
+    share! = Robot.LoadOz / ROBFULLLOAD
+    IF share! <= .5 THEN
+        drop! = 2 * ROBHALFLOADDROP * share!
+    ELSE
+        drop! = ROBHALFLOADDROP + (1 - ROBHALFLOADDROP) * (share! - .5) / .5
+    END IF
+    RobJointRate! = (noLoadRadPerSec! - (noLoadRadPerSec! - fullLoadRadPerSec!) * drop!) * ABS(stepsPerRad!)
 END FUNCTION
 
 ' Lowers rate! to a joint's no-slip rate when that joint moves.
@@ -1018,10 +1032,14 @@ FUNCTION RobRun% (stepNumber%)
 END FUNCTION
 
 ' The fastest speed code that keeps every motor moving in moveSteps under
-' its no-slip rate for the load carried (see RobSetLoad%).
+' its no-slip rate for the load carried (see RobSetLoad%): Appendix A's
+' 400 half-steps/s for all, its load figures for the shoulder, and the
+' joint table's speeds for each joint.  A base sweep with 8 oz in the hand
+' may so run at twice the speed of a lift.
 FUNCTION RobSafeSpeed% (moveSteps AS StepRecord)
     DIM rate!, sp%
-    rate! = RobNoSlipRate!
+    rate! = ROBNOSLIPEMPTY
+    IF moveSteps.J2 <> 0 THEN rate! = RobNoSlipRate!
     RobLimitRate rate!, moveSteps.J1 <> 0, ROBBASENOLOAD, ROBBASEFULLLOAD, KINSTEPSBASE
     RobLimitRate rate!, moveSteps.J2 <> 0, ROBSHOULDERNOLOAD, ROBSHOULDERFULLLOAD, KINSTEPSSHOULDER
     RobLimitRate rate!, moveSteps.J3 <> 0, ROBELBOWNOLOAD, ROBELBOWFULLLOAD, KINSTEPSELBOW

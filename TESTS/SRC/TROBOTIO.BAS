@@ -159,6 +159,20 @@ SUB TestSpeeds
     CALL Check(RobStepRate!(RobSafeSpeed%(moveSteps)) <= 206, "8 oz: under 206 half-steps/s")
     CALL Check(RobSetLoad%(16) = ROBOK, "16 oz load")
     CALL Check(RobSafeSpeed%(moveSteps) = 182, "16 oz: sp 182, got" + STR$(RobSafeSpeed%(moveSteps)))
+    ' The load binds the lifting shoulder; the base and the wrist keep
+    ' their own, faster table speeds.
+    moveSteps.J2 = 0
+    moveSteps.J4 = 50
+    CALL Check(RobSafeSpeed%(moveSteps) = 232, "16 oz, wrist only: sp 232 (1.31 rad/s), got" + STR$(RobSafeSpeed%(moveSteps)))
+    CALL Check(RobStepRate!(RobSafeSpeed%(moveSteps)) <= 1.31 * 244.4, "16 oz, wrist only: under the table's 1.31 rad/s")
+    CALL Check(RobSetLoad%(8) = ROBOK, "8 oz load again")
+    moveSteps.J4 = 0
+    moveSteps.J1 = 500
+    CALL Check(RobSafeSpeed%(moveSteps) = 237, "8 oz, base only: sp 237, got" + STR$(RobSafeSpeed%(moveSteps)))
+    moveSteps.J2 = 1
+    CALL Check(RobSafeSpeed%(moveSteps) = 220, "8 oz, base and a little shoulder: sp 220, got" + STR$(RobSafeSpeed%(moveSteps)))
+    moveSteps.J1 = 0
+    moveSteps.J2 = 100
     CALL Check(RobSetLoad%(17) = ROBBADARGUMENT, "17 oz is over the rating")
     CALL Check(RobSetLoad%(0) = ROBOK, "back to no load")
     CALL CheckNear(CDBL(RobMoveSeconds!(200, moveSteps)), 100 / RobStepRate!(200), .001#, "move time of the longest motor")

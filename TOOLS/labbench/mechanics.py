@@ -385,7 +385,10 @@ class Arm:
         s6 = geometry.hand_steps_per_inch
         self._grip_base = params.start_grip_in - (self._q[HAND] - self._q[ELBOW]) / s6
         self._slack = [0.0] * 6          # slack still to take up after the last reversal
-        self._direction = [1] * 6        # assumption: calibration leaves every drive loaded "positive"
+        # Assumption: calibration leaves every drive loaded "positive" (the
+        # operator finishes each joint with a top-row pendant key, 1-5, as
+        # SEARCH.BAS asks; Table A-1's positive directions).
+        self._direction = [1] * 6
         self._object_in = False
         self._contact = 0.0
         self._times: list[float] = [0.0]
