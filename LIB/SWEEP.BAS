@@ -25,11 +25,13 @@
 '
 ' Phases.  1, first light: an azimuth sweep across the whole range at
 ' the small radius SCANRADIUS, where the LEDs are seen from up to about
-' 35 degrees away, then an elevation sweep through the brightest azimuth;
-' each ends early once the light has peaked and fallen.  2, climb: on two
-' shells closer to the point, where the peak is ever sharper, an azimuth
-' and an elevation sweep centred on the last estimate; the peak must lie
-' inside the sweep (otherwise the sweep is moved and repeated), and the
+' 35 degrees away, then an elevation sweep through the brightest azimuth
+' on the first climb shell, where the peak is sharper (it stands out of
+' drifting room light sooner, and serves the climb as its elevation
+' sweep); each ends early once the light has peaked and fallen.  2, climb:
+' on the first climb shell an azimuth sweep, on the second one an azimuth
+' and an elevation sweep, each centred on the last estimate; the peak must
+' lie inside the sweep (otherwise the sweep is moved and repeated), and the
 ' first shell must see light at all, or first light was fooled and goes
 ' on with its next row (lower, then higher).  3, the approach to the point
 ' on the reach shell.
@@ -104,9 +106,6 @@ CONST SWFULLSCALE = 4095
 CONST SWBASEMAX = 88
 CONST SWELEVMIN = -25
 CONST SWELEVMARGIN = 8
-' First light's elevation sweeps start this far below the lowest point
-' searched (at SCANRADIUS the fingertip is then still 2 in above the table).
-CONST SWELEVBELOW = 12
 
 TYPE SweepRecord
     Az AS SINGLE
@@ -182,10 +181,11 @@ FUNCTION SwBlock% (value!)
     SwBlock% = ROBOK
 END FUNCTION
 
-' Phase 2: from the first-light estimate (az!, el!), one azimuth and one
-' elevation sweep on each of the climb's shells, each centred on the last
+' Phase 2: from the first-light estimate (az!, el!), an azimuth sweep on
+' each of the climb's shells and an elevation sweep on the second (first
+' light swept the first shell's elevation), each centred on the last
 ' estimate.  Leaves the refined estimate in az!, el!.  confirmed% is false
-' when the first shell's sweeps saw no light: first light was fooled (by
+' when the first shell's sweep saw no light: first light was fooled (by
 ' drifting room light, say) and must go on.
 FUNCTION SwClimb% (az!, el!, confirmed%)
     DIM pass%, radius!, halfWidth!, sp%, status%, tries%, newAz!, newEl!
@@ -218,7 +218,7 @@ FUNCTION SwClimb% (az!, el!, confirmed%)
             EXIT FUNCTION
         END IF
         tries% = 0
-        DO
+        DO WHILE pass% > 1
             status% = SwLine%(az!, el! + halfWidth!, az!, el! - halfWidth!, radius!, sp%, newAz!, newEl!)
             IF status% <> ROBOK THEN
                 SwClimb% = status%
@@ -226,7 +226,8 @@ FUNCTION SwClimb% (az!, el!, confirmed%)
             END IF
             el! = SkClamp!(newEl!, SkLowestElevation!(Setting.Reach, Setting.MinHeight, KINSHOULDERHEIGHT), Setting.ElMax)
             tries% = tries% + 1
-        LOOP WHILE (Sweep.TopAt <= SWEDGE OR Sweep.TopAt > Sweep.Count - SWEDGE) AND tries% <= SWRECENTRES
+            IF (Sweep.TopAt > SWEDGE AND Sweep.TopAt <= Sweep.Count - SWEDGE) OR tries% > SWRECENTRES THEN EXIT DO
+        LOOP
     NEXT pass%
     confirmed% = -1
     SwClimb% = ROBOK
@@ -234,10 +235,11 @@ END FUNCTION
 
 ' Phase 1, for row row% (1 to SWROWS): an azimuth sweep at that row's
 ' elevation (odd rows towards +azimuth, even rows back), then an elevation
-' sweep through its brightest azimuth.  found% is false when neither saw
-' the light rise by MINSIGNAL.
+' sweep through its brightest azimuth on the first climb shell, down from
+' above the highest point searched to the lowest the fingertip may go
+' there.  found% is false when neither saw the light rise by MINSIGNAL.
 FUNCTION SwFirstLight% (row%, found%, az!, el!)
-    DIM status%, lowest!, rowEl!, fromAz!, toAz!
+    DIM status%, lowest!, rowEl!, fromAz!, toAz!, radius!
     found% = 0
     lowest! = SkLowestElevation!(Setting.Reach, Setting.MinHeight, KINSHOULDERHEIGHT)
     SELECT CASE row%
@@ -291,13 +293,14 @@ FUNCTION SwFirstLight% (row%, found%, az!, el!)
     END IF
 
     SwShow "first light: elevation sweep"
-    status% = SwGoTo%(az!, Setting.ElMax + SWELEVMARGIN, Setting.ScanRadius)
+    radius! = Setting.Reach - SWCLIMBDEPTH1
+    status% = SwGoTo%(az!, Setting.ElMax + SWELEVMARGIN, radius!)
     IF status% <> ROBOK THEN
         SwFirstLight% = status%
         EXIT FUNCTION
     END IF
     SwBegin
-    status% = SwSweepTo%(az!, lowest! - SWELEVBELOW, Setting.ScanRadius, ROBAUTOSPEED, SWSEGMENTDEG, -1)
+    status% = SwSweepTo%(az!, SkLowestElevation!(radius!, Setting.MinHeight, KINSHOULDERHEIGHT), radius!, ROBAUTOSPEED, SWSEGMENTDEG, -1)
     IF status% <> ROBOK THEN
         SwFirstLight% = status%
         EXIT FUNCTION
