@@ -687,7 +687,7 @@ CONST SWSENSORFAIL = 102
 ' after the peak; a peak counts as passed once the light has fallen back
 ' by this share of its rise.
 CONST SWSEGMENTDEG = 12
-CONST SWDROPSHARE = .5
+CONST SWDROPSHARE = .4
 ' Readings on each side averaged when locating a peak.
 CONST SWSMOOTH = 1
 ' Readings either side of the brightest one searched for the peak.
@@ -730,7 +730,7 @@ CONST SWFULLSCALE = 4095
 ' past the highest point searched by a few degrees).
 CONST SWBASEMAX = 88
 CONST SWELEVMIN = -25
-CONST SWELEVMARGIN = 8
+CONST SWELEVMARGIN = 5
 
 TYPE SweepRecord
     Az AS SINGLE
