@@ -45,6 +45,7 @@ DECLARE FUNCTION SwLine% (fromAz!, fromEl!, toAz!, toEl!, radius!, sp%, az!, el!
 DECLARE FUNCTION SwMessage$ ()
 DECLARE FUNCTION SwSegmentOf% (k%)
 DECLARE FUNCTION SwMove% (az!, el!, radius!, sp%, sampling%)
+DECLARE FUNCTION SwStandsOut% ()
 DECLARE FUNCTION SwSweepTo% (az!, el!, radius!, sp%, segmentDeg!, stopEarly%)
 DECLARE FUNCTION SwTargetFor% (az!, el!, radius!, target AS ANY)
 DECLARE SUB SwBegin ()
@@ -213,7 +214,7 @@ FUNCTION SwClimb% (az!, el!, confirmed%)
         LOOP WHILE (Sweep.TopAt <= SWEDGE OR Sweep.TopAt > Sweep.Count - SWEDGE) AND tries% <= SWRECENTRES
         ' Near the point the cell is near its top and the peak shows as a
         ' small rise in counts: only the first shell is asked to confirm.
-        IF pass% = 1 AND Sweep.Top - Sweep.FloorBefore < Setting.MinSignal THEN
+        IF pass% = 1 AND NOT SwStandsOut% THEN
             SwClimb% = ROBOK
             EXIT FUNCTION
         END IF
@@ -338,6 +339,21 @@ SUB SwInit (searchStart!, blockReads%, blockSec!, dark!)
     SwMessageText = ""
     SwBegin
 END SUB
+
+' True when the current sweep's top reading lies inside the sweep and
+' stands MINSIGNAL above the lowest reading on at least one side of it.  A
+' sweep centred near the light may start on its flank, so one side is
+' enough; room light that only grows has its top at an end.
+FUNCTION SwStandsOut% ()
+    DIM k%, lowestAfter!
+    SwStandsOut% = 0
+    IF Sweep.TopAt <= SWEDGE OR Sweep.TopAt > Sweep.Count - SWEDGE THEN EXIT FUNCTION
+    lowestAfter! = Sweep.Top
+    FOR k% = Sweep.TopAt TO Sweep.Count
+        IF SwReading(k%) < lowestAfter! THEN lowestAfter! = SwReading(k%)
+    NEXT k%
+    IF Sweep.Top - Sweep.FloorBefore >= Setting.MinSignal OR Sweep.Top - lowestAfter! >= Setting.MinSignal THEN SwStandsOut% = -1
+END FUNCTION
 
 ' One climb sweep: to the start pose, then a single sampled segment to the
 ' end pose.  Returns the peak's pose in az!, el!.
