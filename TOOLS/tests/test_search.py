@@ -16,6 +16,7 @@ import pytest
 
 from labbench.bench import Bench
 from labbench.scenario import load_profile
+from labrun.benchrun import operator_search
 from labrun.session import make_host, run_on_bench
 from qbasic.host import NullSerialDevice
 from qbasic.program import Limits, load
@@ -90,3 +91,20 @@ def test_robot_switched_off_gives_a_clear_message(program):
     assert "NO ANSWER" in text
     assert "Switch the robot on" in text
     assert result.virtual_time < 10.0
+
+
+def test_on_a_slack_arm_every_joint_ends_its_positive_way(program):
+    """The slip-balk arm has 12 half-steps of gear slack in shoulder and
+    elbow, and calibration leaves every drive loaded its positive way.  The
+    sweeps that locate the point and the last move turn every joint that
+    way too, so the registers, and the coordinates shown, keep the slack
+    out: only the start offset and cable slip are left (README section 3,
+    "Backlash").  Run as the lab runs it, with SEARCH.CFG's LOADOZ = 8."""
+    run = operator_search(load_profile("slip-balk").with_overrides({
+        "seeds": {"master": 4},
+        "target": {"placement": "explicit", "point": shell_point(-20.0, 18.8)}}), program=program)
+    assert run.verdict.success, run.verdict.text()
+    arm = run.bench.robot.arm
+    assert arm._direction[:5] == [1, 1, 1, 1, 1]
+    # Backlash would add up to 0.3 in here; offset and slip alone stay well under.
+    assert run.verdict.register_error_in < 0.25
