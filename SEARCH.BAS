@@ -254,7 +254,8 @@ DECLARE SUB CfgDefaults ()
 '==== LIB/SWEEP.BAS: heading and DECLAREs ====
 ' SWEEP.BAS - the search itself: moving the hand over shells about the
 ' shoulder while the photoresistor is read, and the three phases that use
-' those sweeps to find the point (see TOOLS/research/SEARCH-DESIGN.txt).
+' those sweeps to find the point (README.TXT section 3 explains them;
+' TOOLS/research/SEARCH-DESIGN.txt logs the measurements behind them).
 '
 ' Uses: KINEMAT, ROBOTIO, ADC, SEEKER, SCANMAP, SETTINGS, SERLINE
 '
@@ -321,10 +322,11 @@ DECLARE SUB SwShow (phase$)
 ' FOUND with X, Y, Z in inches, moves the hand there and shows the time
 ' from the key press to the hand's arrival.  Afterwards: search again,
 ' return home, or quit.  With no light anywhere it says so and parks the
-' arm at home.  Every robot or sensor failure is shown in words.
+' arm in front of the robot, clear of the table.  Every robot or sensor
+' failure is shown in words.
 '
-' The search (SWEEP.BAS) and its design (TOOLS/research/SEARCH-DESIGN.txt)
-' are explained there; this file is the conversation with the operator.
+' The search is SWEEP.BAS (README.TXT section 3 explains it); this file is
+' the conversation with the operator.
 
 DECLARE FUNCTION AskKey$ (prompt$, allowed$)
 DECLARE FUNCTION Calibrate% ()

@@ -12,10 +12,11 @@
 ' FOUND with X, Y, Z in inches, moves the hand there and shows the time
 ' from the key press to the hand's arrival.  Afterwards: search again,
 ' return home, or quit.  With no light anywhere it says so and parks the
-' arm at home.  Every robot or sensor failure is shown in words.
+' arm in front of the robot, clear of the table.  Every robot or sensor
+' failure is shown in words.
 '
-' The search (SWEEP.BAS) and its design (TOOLS/research/SEARCH-DESIGN.txt)
-' are explained there; this file is the conversation with the operator.
+' The search is SWEEP.BAS (README.TXT section 3 explains it); this file is
+' the conversation with the operator.
 
 DECLARE FUNCTION AskKey$ (prompt$, allowed$)
 DECLARE FUNCTION Calibrate% ()

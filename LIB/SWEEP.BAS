@@ -1,6 +1,7 @@
 ' SWEEP.BAS - the search itself: moving the hand over shells about the
 ' shoulder while the photoresistor is read, and the three phases that use
-' those sweeps to find the point (see TOOLS/research/SEARCH-DESIGN.txt).
+' those sweeps to find the point (README.TXT section 3 explains them;
+' TOOLS/research/SEARCH-DESIGN.txt logs the measurements behind them).
 '
 ' Uses: KINEMAT, ROBOTIO, ADC, SEEKER, SCANMAP, SETTINGS, SERLINE
 '
