@@ -293,6 +293,7 @@ DECLARE SUB CfgDefaults ()
 
 DECLARE FUNCTION SwApproach% (az!, el!)
 DECLARE FUNCTION SwBlock% (value!)
+DECLARE FUNCTION SwCentred% (alongAzimuth%, az!, el!, radius!, halfWidth!, sp%)
 DECLARE FUNCTION SwClimb% (az!, el!, confirmed%)
 DECLARE FUNCTION SwFirstLight% (row%, found%, az!, el!)
 DECLARE FUNCTION SwGoTo% (az!, el!, radius!)
@@ -302,6 +303,7 @@ DECLARE FUNCTION SwSegmentOf% (k%)
 DECLARE FUNCTION SwMove% (az!, el!, radius!, sp%, sampling%)
 DECLARE FUNCTION SwStandsOut% ()
 DECLARE FUNCTION SwSweepTo% (az!, el!, radius!, sp%, segmentDeg!, stopEarly%)
+DECLARE FUNCTION SwTopInside% ()
 DECLARE FUNCTION SwTargetFor% (az!, el!, radius!, target AS ANY)
 DECLARE SUB SwBegin ()
 DECLARE SUB SwInit (searchStart!, blockReads%, blockSec!, dark!)
@@ -2387,7 +2389,7 @@ END FUNCTION
 ' when the first shell's sweep saw no light: first light was fooled (by
 ' drifting room light, say) and must go on.
 FUNCTION SwClimb% (az!, el!, confirmed%)
-    DIM pass%, radius!, halfWidth!, sp%, status%, tries%, newAz!, newEl!
+    DIM pass%, radius!, halfWidth!, sp%, status%
     confirmed% = 0
     FOR pass% = 1 TO SWCLIMBPASSES
         IF pass% = 1 THEN
@@ -2400,36 +2402,55 @@ FUNCTION SwClimb% (az!, el!, confirmed%)
             sp% = Setting.FineSpeed
         END IF
         SwShow "climb" + STR$(pass%) + " of" + STR$(SWCLIMBPASSES)
-        tries% = 0
-        DO
-            status% = SwLine%(az! - halfWidth!, el!, az! + halfWidth!, el!, radius!, sp%, newAz!, newEl!)
-            IF status% <> ROBOK THEN
-                SwClimb% = status%
-                EXIT FUNCTION
-            END IF
-            az! = SkClamp!(newAz!, -Setting.AzLimit, Setting.AzLimit)
-            tries% = tries% + 1
-        LOOP WHILE (Sweep.TopAt <= SWEDGE OR Sweep.TopAt > Sweep.Count - SWEDGE) AND tries% <= SWRECENTRES
+        status% = SwCentred%(-1, az!, el!, radius!, halfWidth!, sp%)
+        IF status% <> ROBOK THEN
+            SwClimb% = status%
+            EXIT FUNCTION
+        END IF
         ' Near the point the cell is near its top and the peak shows as a
         ' small rise in counts: only the first shell is asked to confirm.
         IF pass% = 1 AND NOT SwStandsOut% THEN
             SwClimb% = ROBOK
             EXIT FUNCTION
         END IF
-        tries% = 0
-        DO WHILE pass% > 1
-            status% = SwLine%(az!, el! + halfWidth!, az!, el! - halfWidth!, radius!, sp%, newAz!, newEl!)
+        IF pass% > 1 THEN
+            status% = SwCentred%(0, az!, el!, radius!, halfWidth!, sp%)
             IF status% <> ROBOK THEN
                 SwClimb% = status%
                 EXIT FUNCTION
             END IF
-            el! = SkClamp!(newEl!, SkLowestElevation!(Setting.Reach, Setting.MinHeight, KINSHOULDERHEIGHT), Setting.ElMax)
-            tries% = tries% + 1
-            IF (Sweep.TopAt > SWEDGE AND Sweep.TopAt <= Sweep.Count - SWEDGE) OR tries% > SWRECENTRES THEN EXIT DO
-        LOOP
+        END IF
     NEXT pass%
     confirmed% = -1
     SwClimb% = ROBOK
+END FUNCTION
+
+' One climb sweep of +-halfWidth! degrees centred on (az!, el!) on the shell
+' of radius radius!: along azimuth upwards when alongAzimuth%, otherwise
+' along elevation downwards (the ways that keep the gear slack taken up).
+' While its peak lies at an end, the sweep is moved there and repeated, up
+' to SWRECENTRES times.  Leaves the peak's coordinate in az! or el!, kept
+' inside the region searched.
+FUNCTION SwCentred% (alongAzimuth%, az!, el!, radius!, halfWidth!, sp%)
+    DIM tries%, status%, newAz!, newEl!
+    DO
+        IF alongAzimuth% THEN
+            status% = SwLine%(az! - halfWidth!, el!, az! + halfWidth!, el!, radius!, sp%, newAz!, newEl!)
+        ELSE
+            status% = SwLine%(az!, el! + halfWidth!, az!, el! - halfWidth!, radius!, sp%, newAz!, newEl!)
+        END IF
+        IF status% <> ROBOK THEN
+            SwCentred% = status%
+            EXIT FUNCTION
+        END IF
+        IF alongAzimuth% THEN
+            az! = SkClamp!(newAz!, -Setting.AzLimit, Setting.AzLimit)
+        ELSE
+            el! = SkClamp!(newEl!, SkLowestElevation!(Setting.Reach, Setting.MinHeight, KINSHOULDERHEIGHT), Setting.ElMax)
+        END IF
+        tries% = tries% + 1
+    LOOP UNTIL SwTopInside% OR tries% > SWRECENTRES
+    SwCentred% = ROBOK
 END FUNCTION
 
 ' Phase 1, for row row% (1 to SWROWS): an azimuth sweep at that row's
@@ -2545,12 +2566,18 @@ END SUB
 FUNCTION SwStandsOut% ()
     DIM k%, lowestAfter!
     SwStandsOut% = 0
-    IF Sweep.TopAt <= SWEDGE OR Sweep.TopAt > Sweep.Count - SWEDGE THEN EXIT FUNCTION
+    IF NOT SwTopInside% THEN EXIT FUNCTION
     lowestAfter! = Sweep.Top
     FOR k% = Sweep.TopAt TO Sweep.Count
         IF SwReading(k%) < lowestAfter! THEN lowestAfter! = SwReading(k%)
     NEXT k%
     IF Sweep.Top - Sweep.FloorBefore >= Setting.MinSignal OR Sweep.Top - lowestAfter! >= Setting.MinSignal THEN SwStandsOut% = -1
+END FUNCTION
+
+' True when the current sweep's top reading lies more than SWEDGE readings
+' from either end, so that the peak cannot lie beyond the sweep.
+FUNCTION SwTopInside% ()
+    SwTopInside% = Sweep.TopAt > SWEDGE AND Sweep.TopAt <= Sweep.Count - SWEDGE
 END FUNCTION
 
 ' One climb sweep: to the start pose, then a single sampled segment to the
