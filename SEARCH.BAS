@@ -78,6 +78,7 @@ DECLARE SUB MapStatus (phase$, elapsed!, best!, az!, el!, radius!)
 
 DECLARE FUNCTION SkArcSin! (s!)
 DECLARE FUNCTION SkClamp! (x!, lo!, hi!)
+DECLARE FUNCTION SkDetrendedPeak% (values!(), first%, last%, halfWidth%, smooth%, maxStep!, height!)
 DECLARE FUNCTION SkLowestElevation! (reach!, minHeight!, shoulderHeight!)
 DECLARE FUNCTION SkPeakIndex! (values!(), first%, last%, halfWidth%)
 DECLARE FUNCTION SkPeakPassed% (top!, floorBefore!, latest!, minRise!, dropShare!)
@@ -309,6 +310,7 @@ DECLARE SUB SwBegin ()
 DECLARE SUB SwInit (searchStart!, blockReads%, blockSec!, dark!)
 DECLARE SUB SwPeak (az!, el!, strict%)
 DECLARE SUB SwShow (phase$)
+DECLARE SUB SwTrendPeak (az!, el!)
 '==== LIB/MAIN.BAS: heading and DECLAREs ====
 ' MAIN.BAS - SEARCH.BAS's main program: Lab 1's search for the unknown
 ' point at the end of the TeachMover's reach.
@@ -445,6 +447,10 @@ DIM SHARED MapLevel(1 TO MAPMAXCOLS, 1 TO MAPMAXROWS) AS SINGLE
 '==== LIB/SEEKER.BAS: module-level code ====
 
 CONST SKPI = 3.141592653589793#
+' Readings apart that SkDetrendedPeak% compares when looking for a step:
+' a lamp switched on lifts the cell within about this many (its rise time,
+' 30 ms or more, is a few readings), drift and the LEDs' broad bump do not.
+CONST SKSTEPSPAN = 12
 '==== LIB/SERLINE.BAS: module-level code ====
 
 CONST SECONDSPERDAY = 86400
@@ -697,6 +703,12 @@ CONST SWDROPSHARE = .4
 CONST SWSMOOTH = 1
 ' Readings either side of the brightest one searched for the peak.
 CONST SWPEAKWINDOW = 12
+' A row's second look (SwTrendPeak): the straight line is drawn through
+' readings this many degrees either side (the LEDs' bump at SCANRADIUS is
+' about this wide for a point 25-30 degrees off the row), each averaged
+' over this many neighbours either side.
+CONST SWTRENDDEG = 25
+CONST SWTRENDSMOOTH = 3
 ' A peak this many readings from either end of a sweep may lie beyond it.
 CONST SWEDGE = 3
 ' The climb: how far inside the reach shell its two shells are (in), the
@@ -1168,6 +1180,49 @@ END FUNCTION
 ' shell of radius reach! would be less than minHeight! above the table.
 FUNCTION SkLowestElevation! (reach!, minHeight!, shoulderHeight!)
     SkLowestElevation! = SkArcSin!((minHeight! - shoulderHeight!) / reach!)
+END FUNCTION
+
+' The reading that stands highest above the straight line through the
+' readings halfWidth% before and after it (all three smoothed over
+' smooth% neighbours each side); that height is returned in height!.  It
+' finds a broad, faint bump riding on room light that drifts steadily up
+' or down, where SkProminentPeak% sees only the drift.  A window holding
+' a step, or within SKSTEPSPAN readings of one (two readings SKSTEPSPAN
+' apart differing by more than maxStep!: a lamp switched on, whose slow
+' tail follows), is passed over, since a step's middle also stands above
+' the line.  Returns first% with height! = 0 when no window fits.
+FUNCTION SkDetrendedPeak% (values!(), first%, last%, halfWidth%, smooth%, maxStep!, height!)
+    DIM k%, lo%, hi%, best%, h!, total#, stepsFrom%, stepsTo%
+    DIM sums#(first% - 1 TO last%), steps%(first% - 1 TO last%)
+    best% = first%
+    height! = 0
+    SkDetrendedPeak% = first%
+    IF last% - first% < 2 * (halfWidth% + smooth%) OR halfWidth% <= SKSTEPSPAN THEN EXIT FUNCTION
+    ' Running sums: of the readings (for the smoothed values) and of the
+    ' steps found so far (for "no step in this window").
+    FOR k% = first% TO last%
+        total# = total# + values!(k%)
+        sums#(k%) = total#
+        steps%(k%) = steps%(k% - 1)
+        IF k% - SKSTEPSPAN >= first% THEN
+            IF ABS(values!(k%) - values!(k% - SKSTEPSPAN)) > maxStep! THEN steps%(k%) = steps%(k%) + 1
+        END IF
+    NEXT k%
+    FOR k% = first% + halfWidth% + smooth% TO last% - halfWidth% - smooth%
+        lo% = k% - halfWidth%
+        hi% = k% + halfWidth%
+        stepsFrom% = lo% - smooth% - 1
+        stepsTo% = hi% + smooth% + SKSTEPSPAN
+        IF stepsTo% > last% THEN stepsTo% = last%
+        IF steps%(stepsTo%) = steps%(stepsFrom%) THEN
+            h! = (2 * (sums#(k% + smooth%) - sums#(k% - smooth% - 1)) - (sums#(lo% + smooth%) - sums#(lo% - smooth% - 1)) - (sums#(hi% + smooth%) - sums#(hi% - smooth% - 1))) / (2 * (2 * smooth% + 1))
+            IF h! > height! THEN
+                height! = h!
+                best% = k%
+            END IF
+        END IF
+    NEXT k%
+    SkDetrendedPeak% = best%
 END FUNCTION
 
 ' Where readings first% to last% peak, as a fractional index.  The
@@ -2507,6 +2562,7 @@ FUNCTION SwFirstLight% (row%, found%, az!, el!)
     ' elevation sweep through it (which must then see MINSIGNAL) is
     ' cheaper than another row.
     SwPeak az!, el!, -1
+    IF Sweep.Top - Sweep.FloorBefore < Setting.MinSignal / SWFAINTSHARE THEN SwTrendPeak az!, el!
     IF Sweep.Top - Sweep.FloorBefore < Setting.MinSignal / SWFAINTSHARE THEN
         SwFirstLight% = ROBOK
         EXIT FUNCTION
@@ -2562,16 +2618,19 @@ END SUB
 ' True when the current sweep's top reading lies inside the sweep and
 ' stands MINSIGNAL above the lowest reading on at least one side of it.  A
 ' sweep centred near the light may start on its flank, so one side is
-' enough; room light that only grows has its top at an end.
+' enough; room light that only grows has its top at an end.  Both sides
+' are measured here: SwPeak's FloorBefore holds the smaller of the two.
 FUNCTION SwStandsOut% ()
-    DIM k%, lowestAfter!
+    DIM k%, lowestBefore!, lowestAfter!
     SwStandsOut% = 0
     IF NOT SwTopInside% THEN EXIT FUNCTION
+    lowestBefore! = Sweep.Top
     lowestAfter! = Sweep.Top
-    FOR k% = Sweep.TopAt TO Sweep.Count
-        IF SwReading(k%) < lowestAfter! THEN lowestAfter! = SwReading(k%)
+    FOR k% = 1 TO Sweep.Count
+        IF k% < Sweep.TopAt AND SwReading(k%) < lowestBefore! THEN lowestBefore! = SwReading(k%)
+        IF k% > Sweep.TopAt AND SwReading(k%) < lowestAfter! THEN lowestAfter! = SwReading(k%)
     NEXT k%
-    IF Sweep.Top - Sweep.FloorBefore >= Setting.MinSignal OR Sweep.Top - lowestAfter! >= Setting.MinSignal THEN SwStandsOut% = -1
+    IF Sweep.Top - lowestBefore! >= Setting.MinSignal OR Sweep.Top - lowestAfter! >= Setting.MinSignal THEN SwStandsOut% = -1
 END FUNCTION
 
 ' True when the current sweep's top reading lies more than SWEDGE readings
@@ -2745,6 +2804,25 @@ FUNCTION SwSegmentOf% (k%)
     LOOP
     SwSegmentOf% = segNo%
 END FUNCTION
+
+' A second look at a row in which nothing stood out: in a bright room
+' whose light drifts, a point far above or below the row is a broad bump
+' of a few counts on a slope.  Takes the bump standing highest above the
+' straight line through the readings SWTRENDDEG either side of it
+' (SkDetrendedPeak%) when it beats the prominence found, and locates it
+' the way SwPeak does.
+SUB SwTrendPeak (az!, el!)
+    DIM k%, height!, perDegree!, halfWidth%
+    IF Sweep.Count = 0 OR Sweep.Segments = 0 THEN EXIT SUB
+    perDegree! = Sweep.Count / (ABS(SegToAz(Sweep.Segments) - SegFromAz(1)) + .001)
+    halfWidth% = INT(SWTRENDDEG * perDegree!)
+    k% = SkDetrendedPeak%(SwReading(), 1, Sweep.Count, halfWidth%, SWTRENDSMOOTH, Setting.MinSignal / 2, height!)
+    IF height! <= Sweep.Top - Sweep.FloorBefore THEN EXIT SUB
+    Sweep.TopAt = k%
+    Sweep.Top = SwReading(k%)
+    Sweep.FloorBefore = Sweep.Top - height!
+    SwPeak az!, el!, 0
+END SUB
 
 ' The status block for phase$.
 SUB SwShow (phase$)

@@ -17,6 +17,7 @@
 
 DECLARE FUNCTION SkArcSin! (s!)
 DECLARE FUNCTION SkClamp! (x!, lo!, hi!)
+DECLARE FUNCTION SkDetrendedPeak% (values!(), first%, last%, halfWidth%, smooth%, maxStep!, height!)
 DECLARE FUNCTION SkLowestElevation! (reach!, minHeight!, shoulderHeight!)
 DECLARE FUNCTION SkPeakIndex! (values!(), first%, last%, halfWidth%)
 DECLARE FUNCTION SkPeakPassed% (top!, floorBefore!, latest!, minRise!, dropShare!)
@@ -25,6 +26,10 @@ DECLARE FUNCTION SkReadingFraction! (k%, n%, blockSec!, leadSec!, tailSec!)
 DECLARE FUNCTION SkSmoothed! (values!(), first%, last%, k%, halfWidth%)
 
 CONST SKPI = 3.141592653589793#
+' Readings apart that SkDetrendedPeak% compares when looking for a step:
+' a lamp switched on lifts the cell within about this many (its rise time,
+' 30 ms or more, is a few readings), drift and the LEDs' broad bump do not.
+CONST SKSTEPSPAN = 12
 
 ' The arcsine, which QBasic lacks, in degrees.  |s!| is clamped to 1.
 FUNCTION SkArcSin! (s!)
@@ -52,6 +57,49 @@ END FUNCTION
 ' shell of radius reach! would be less than minHeight! above the table.
 FUNCTION SkLowestElevation! (reach!, minHeight!, shoulderHeight!)
     SkLowestElevation! = SkArcSin!((minHeight! - shoulderHeight!) / reach!)
+END FUNCTION
+
+' The reading that stands highest above the straight line through the
+' readings halfWidth% before and after it (all three smoothed over
+' smooth% neighbours each side); that height is returned in height!.  It
+' finds a broad, faint bump riding on room light that drifts steadily up
+' or down, where SkProminentPeak% sees only the drift.  A window holding
+' a step, or within SKSTEPSPAN readings of one (two readings SKSTEPSPAN
+' apart differing by more than maxStep!: a lamp switched on, whose slow
+' tail follows), is passed over, since a step's middle also stands above
+' the line.  Returns first% with height! = 0 when no window fits.
+FUNCTION SkDetrendedPeak% (values!(), first%, last%, halfWidth%, smooth%, maxStep!, height!)
+    DIM k%, lo%, hi%, best%, h!, total#, stepsFrom%, stepsTo%
+    DIM sums#(first% - 1 TO last%), steps%(first% - 1 TO last%)
+    best% = first%
+    height! = 0
+    SkDetrendedPeak% = first%
+    IF last% - first% < 2 * (halfWidth% + smooth%) OR halfWidth% <= SKSTEPSPAN THEN EXIT FUNCTION
+    ' Running sums: of the readings (for the smoothed values) and of the
+    ' steps found so far (for "no step in this window").
+    FOR k% = first% TO last%
+        total# = total# + values!(k%)
+        sums#(k%) = total#
+        steps%(k%) = steps%(k% - 1)
+        IF k% - SKSTEPSPAN >= first% THEN
+            IF ABS(values!(k%) - values!(k% - SKSTEPSPAN)) > maxStep! THEN steps%(k%) = steps%(k%) + 1
+        END IF
+    NEXT k%
+    FOR k% = first% + halfWidth% + smooth% TO last% - halfWidth% - smooth%
+        lo% = k% - halfWidth%
+        hi% = k% + halfWidth%
+        stepsFrom% = lo% - smooth% - 1
+        stepsTo% = hi% + smooth% + SKSTEPSPAN
+        IF stepsTo% > last% THEN stepsTo% = last%
+        IF steps%(stepsTo%) = steps%(stepsFrom%) THEN
+            h! = (2 * (sums#(k% + smooth%) - sums#(k% - smooth% - 1)) - (sums#(lo% + smooth%) - sums#(lo% - smooth% - 1)) - (sums#(hi% + smooth%) - sums#(hi% - smooth% - 1))) / (2 * (2 * smooth% + 1))
+            IF h! > height! THEN
+                height! = h!
+                best% = k%
+            END IF
+        END IF
+    NEXT k%
+    SkDetrendedPeak% = best%
 END FUNCTION
 
 ' Where readings first% to last% peak, as a fractional index.  The

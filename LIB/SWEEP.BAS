@@ -55,6 +55,7 @@ DECLARE SUB SwBegin ()
 DECLARE SUB SwInit (searchStart!, blockReads%, blockSec!, dark!)
 DECLARE SUB SwPeak (az!, el!, strict%)
 DECLARE SUB SwShow (phase$)
+DECLARE SUB SwTrendPeak (az!, el!)
 
 CONST SWMAXREADINGS = 2500
 CONST SWMAXSEGMENTS = 40
@@ -71,6 +72,12 @@ CONST SWDROPSHARE = .4
 CONST SWSMOOTH = 1
 ' Readings either side of the brightest one searched for the peak.
 CONST SWPEAKWINDOW = 12
+' A row's second look (SwTrendPeak): the straight line is drawn through
+' readings this many degrees either side (the LEDs' bump at SCANRADIUS is
+' about this wide for a point 25-30 degrees off the row), each averaged
+' over this many neighbours either side.
+CONST SWTRENDDEG = 25
+CONST SWTRENDSMOOTH = 3
 ' A peak this many readings from either end of a sweep may lie beyond it.
 CONST SWEDGE = 3
 ' The climb: how far inside the reach shell its two shells are (in), the
@@ -310,6 +317,7 @@ FUNCTION SwFirstLight% (row%, found%, az!, el!)
     ' elevation sweep through it (which must then see MINSIGNAL) is
     ' cheaper than another row.
     SwPeak az!, el!, -1
+    IF Sweep.Top - Sweep.FloorBefore < Setting.MinSignal / SWFAINTSHARE THEN SwTrendPeak az!, el!
     IF Sweep.Top - Sweep.FloorBefore < Setting.MinSignal / SWFAINTSHARE THEN
         SwFirstLight% = ROBOK
         EXIT FUNCTION
@@ -365,16 +373,19 @@ END SUB
 ' True when the current sweep's top reading lies inside the sweep and
 ' stands MINSIGNAL above the lowest reading on at least one side of it.  A
 ' sweep centred near the light may start on its flank, so one side is
-' enough; room light that only grows has its top at an end.
+' enough; room light that only grows has its top at an end.  Both sides
+' are measured here: SwPeak's FloorBefore holds the smaller of the two.
 FUNCTION SwStandsOut% ()
-    DIM k%, lowestAfter!
+    DIM k%, lowestBefore!, lowestAfter!
     SwStandsOut% = 0
     IF NOT SwTopInside% THEN EXIT FUNCTION
+    lowestBefore! = Sweep.Top
     lowestAfter! = Sweep.Top
-    FOR k% = Sweep.TopAt TO Sweep.Count
-        IF SwReading(k%) < lowestAfter! THEN lowestAfter! = SwReading(k%)
+    FOR k% = 1 TO Sweep.Count
+        IF k% < Sweep.TopAt AND SwReading(k%) < lowestBefore! THEN lowestBefore! = SwReading(k%)
+        IF k% > Sweep.TopAt AND SwReading(k%) < lowestAfter! THEN lowestAfter! = SwReading(k%)
     NEXT k%
-    IF Sweep.Top - Sweep.FloorBefore >= Setting.MinSignal OR Sweep.Top - lowestAfter! >= Setting.MinSignal THEN SwStandsOut% = -1
+    IF Sweep.Top - lowestBefore! >= Setting.MinSignal OR Sweep.Top - lowestAfter! >= Setting.MinSignal THEN SwStandsOut% = -1
 END FUNCTION
 
 ' True when the current sweep's top reading lies more than SWEDGE readings
@@ -548,6 +559,25 @@ FUNCTION SwSegmentOf% (k%)
     LOOP
     SwSegmentOf% = segNo%
 END FUNCTION
+
+' A second look at a row in which nothing stood out: in a bright room
+' whose light drifts, a point far above or below the row is a broad bump
+' of a few counts on a slope.  Takes the bump standing highest above the
+' straight line through the readings SWTRENDDEG either side of it
+' (SkDetrendedPeak%) when it beats the prominence found, and locates it
+' the way SwPeak does.
+SUB SwTrendPeak (az!, el!)
+    DIM k%, height!, perDegree!, halfWidth%
+    IF Sweep.Count = 0 OR Sweep.Segments = 0 THEN EXIT SUB
+    perDegree! = Sweep.Count / (ABS(SegToAz(Sweep.Segments) - SegFromAz(1)) + .001)
+    halfWidth% = INT(SWTRENDDEG * perDegree!)
+    k% = SkDetrendedPeak%(SwReading(), 1, Sweep.Count, halfWidth%, SWTRENDSMOOTH, Setting.MinSignal / 2, height!)
+    IF height! <= Sweep.Top - Sweep.FloorBefore THEN EXIT SUB
+    Sweep.TopAt = k%
+    Sweep.Top = SwReading(k%)
+    Sweep.FloorBefore = Sweep.Top - height!
+    SwPeak az!, el!, 0
+END SUB
 
 ' The status block for phase$.
 SUB SwShow (phase$)

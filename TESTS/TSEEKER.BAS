@@ -23,6 +23,7 @@
 
 DECLARE FUNCTION SkArcSin! (s!)
 DECLARE FUNCTION SkClamp! (x!, lo!, hi!)
+DECLARE FUNCTION SkDetrendedPeak% (values!(), first%, last%, halfWidth%, smooth%, maxStep!, height!)
 DECLARE FUNCTION SkLowestElevation! (reach!, minHeight!, shoulderHeight!)
 DECLARE FUNCTION SkPeakIndex! (values!(), first%, last%, halfWidth%)
 DECLARE FUNCTION SkPeakPassed% (top!, floorBefore!, latest!, minRise!, dropShare!)
@@ -54,6 +55,7 @@ DECLARE SUB TestSummary ()
 ' Expected values are worked by hand from the definitions in SEEKER.BAS.
 
 DECLARE SUB TestAngles ()
+DECLARE SUB TestDetrendedPeak ()
 DECLARE SUB TestPeakIndex ()
 DECLARE SUB TestPeakPassed ()
 DECLARE SUB TestProminentPeak ()
@@ -62,6 +64,10 @@ DECLARE SUB TestSmoothed ()
 '==== LIB/SEEKER.BAS: module-level code ====
 
 CONST SKPI = 3.141592653589793#
+' Readings apart that SkDetrendedPeak% compares when looking for a step:
+' a lamp switched on lifts the cell within about this many (its rise time,
+' 30 ms or more, is a few readings), drift and the LEDs' broad bump do not.
+CONST SKSTEPSPAN = 12
 '==== LIB/TESTKIT.BAS: module-level code ====
 
 DIM SHARED TestPassed AS INTEGER
@@ -69,12 +75,14 @@ DIM SHARED TestFailed AS INTEGER
 '==== TESTS/SRC/TSEEKER.BAS: module-level code ====
 
 CONST SAMPLES = 40
+CONST LONGSAMPLES = 120
 
 TestAngles
 TestSmoothed
 TestPeakIndex
 TestPeakPassed
 TestProminentPeak
+TestDetrendedPeak
 TestReadingFraction
 TestSummary
 '==== LIB/SEEKER.BAS: SUBs and FUNCTIONs ====
@@ -105,6 +113,49 @@ END FUNCTION
 ' shell of radius reach! would be less than minHeight! above the table.
 FUNCTION SkLowestElevation! (reach!, minHeight!, shoulderHeight!)
     SkLowestElevation! = SkArcSin!((minHeight! - shoulderHeight!) / reach!)
+END FUNCTION
+
+' The reading that stands highest above the straight line through the
+' readings halfWidth% before and after it (all three smoothed over
+' smooth% neighbours each side); that height is returned in height!.  It
+' finds a broad, faint bump riding on room light that drifts steadily up
+' or down, where SkProminentPeak% sees only the drift.  A window holding
+' a step, or within SKSTEPSPAN readings of one (two readings SKSTEPSPAN
+' apart differing by more than maxStep!: a lamp switched on, whose slow
+' tail follows), is passed over, since a step's middle also stands above
+' the line.  Returns first% with height! = 0 when no window fits.
+FUNCTION SkDetrendedPeak% (values!(), first%, last%, halfWidth%, smooth%, maxStep!, height!)
+    DIM k%, lo%, hi%, best%, h!, total#, stepsFrom%, stepsTo%
+    DIM sums#(first% - 1 TO last%), steps%(first% - 1 TO last%)
+    best% = first%
+    height! = 0
+    SkDetrendedPeak% = first%
+    IF last% - first% < 2 * (halfWidth% + smooth%) OR halfWidth% <= SKSTEPSPAN THEN EXIT FUNCTION
+    ' Running sums: of the readings (for the smoothed values) and of the
+    ' steps found so far (for "no step in this window").
+    FOR k% = first% TO last%
+        total# = total# + values!(k%)
+        sums#(k%) = total#
+        steps%(k%) = steps%(k% - 1)
+        IF k% - SKSTEPSPAN >= first% THEN
+            IF ABS(values!(k%) - values!(k% - SKSTEPSPAN)) > maxStep! THEN steps%(k%) = steps%(k%) + 1
+        END IF
+    NEXT k%
+    FOR k% = first% + halfWidth% + smooth% TO last% - halfWidth% - smooth%
+        lo% = k% - halfWidth%
+        hi% = k% + halfWidth%
+        stepsFrom% = lo% - smooth% - 1
+        stepsTo% = hi% + smooth% + SKSTEPSPAN
+        IF stepsTo% > last% THEN stepsTo% = last%
+        IF steps%(stepsTo%) = steps%(stepsFrom%) THEN
+            h! = (2 * (sums#(k% + smooth%) - sums#(k% - smooth% - 1)) - (sums#(lo% + smooth%) - sums#(lo% - smooth% - 1)) - (sums#(hi% + smooth%) - sums#(hi% - smooth% - 1))) / (2 * (2 * smooth% + 1))
+            IF h! > height! THEN
+                height! = h!
+                best% = k%
+            END IF
+        END IF
+    NEXT k%
+    SkDetrendedPeak% = best%
 END FUNCTION
 
 ' Where readings first% to last% peak, as a fractional index.  The
@@ -325,6 +376,33 @@ END SUB
 
 ' Ten blocks of 0.1 s: the arm starts 0.2 s after the first block starts
 ' and stops 0.1 s before the last ends, so it moves for 0.7 s.
+' A faint broad bump on a steady slope, as drifting room light shows one:
+' 12 counts high (a Gaussian of width 15 readings at reading 60) on a fall
+' of 2 counts a reading, which is steeper than the bump's own sides (at
+' most 12 * SQR(2 / e) / 15 = 0.69 a reading), so the readings only fall.
+' The line through readings 30 before and after cancels the slope; the
+' height left at 60 is the bump averaged over 60 +- 2 (11.89) less its
+' averages 30 away (0.23), 11.66.  A lamp's step is passed over.
+SUB TestDetrendedPeak
+    DIM v!(1 TO LONGSAMPLES), k%, h!, p!
+    FOR k% = 1 TO LONGSAMPLES
+        v!(k%) = 1000 - 2 * k% + 12 * EXP(-((k% - 60) / 15) ^ 2)
+    NEXT k%
+    k% = SkProminentPeak%(v!(), 1, LONGSAMPLES, p!)
+    Check (p! < .001), "a bump on a steeper slope has no prominence: got" + STR$(p!)
+    k% = SkDetrendedPeak%(v!(), 1, LONGSAMPLES, 30, 2, 40, h!)
+    Check (k% = 60), "the bump's middle: got" + STR$(k%)
+    CheckNear CDBL(h!), 11.66#, .02#, "the bump's height above the slope"
+    FOR k% = 1 TO LONGSAMPLES
+        v!(k%) = 1000 - 2 * k%
+        IF k% >= 60 THEN v!(k%) = v!(k%) + 100
+    NEXT k%
+    k% = SkDetrendedPeak%(v!(), 1, LONGSAMPLES, 30, 2, 40, h!)
+    Check (h! < .001), "a lamp's step on the slope is no bump: got" + STR$(h!)
+    k% = SkDetrendedPeak%(v!(), 1, 50, 30, 2, 40, h!)
+    Check (h! = 0 AND k% = 1), "too few readings for the window"
+END SUB
+
 SUB TestReadingFraction
     CheckNear CDBL(SkReadingFraction!(1, 10, .1, .2, .1)), 0#, .0001#, "before the arm starts"
     CheckNear CDBL(SkReadingFraction!(6, 10, .1, .2, .1)), .5#, .0001#, "block 6 is mid-move"

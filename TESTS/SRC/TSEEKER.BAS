@@ -8,6 +8,7 @@
 ' Expected values are worked by hand from the definitions in SEEKER.BAS.
 
 DECLARE SUB TestAngles ()
+DECLARE SUB TestDetrendedPeak ()
 DECLARE SUB TestPeakIndex ()
 DECLARE SUB TestPeakPassed ()
 DECLARE SUB TestProminentPeak ()
@@ -15,12 +16,14 @@ DECLARE SUB TestReadingFraction ()
 DECLARE SUB TestSmoothed ()
 
 CONST SAMPLES = 40
+CONST LONGSAMPLES = 120
 
 TestAngles
 TestSmoothed
 TestPeakIndex
 TestPeakPassed
 TestProminentPeak
+TestDetrendedPeak
 TestReadingFraction
 TestSummary
 
@@ -98,6 +101,33 @@ END SUB
 
 ' Ten blocks of 0.1 s: the arm starts 0.2 s after the first block starts
 ' and stops 0.1 s before the last ends, so it moves for 0.7 s.
+' A faint broad bump on a steady slope, as drifting room light shows one:
+' 12 counts high (a Gaussian of width 15 readings at reading 60) on a fall
+' of 2 counts a reading, which is steeper than the bump's own sides (at
+' most 12 * SQR(2 / e) / 15 = 0.69 a reading), so the readings only fall.
+' The line through readings 30 before and after cancels the slope; the
+' height left at 60 is the bump averaged over 60 +- 2 (11.89) less its
+' averages 30 away (0.23), 11.66.  A lamp's step is passed over.
+SUB TestDetrendedPeak
+    DIM v!(1 TO LONGSAMPLES), k%, h!, p!
+    FOR k% = 1 TO LONGSAMPLES
+        v!(k%) = 1000 - 2 * k% + 12 * EXP(-((k% - 60) / 15) ^ 2)
+    NEXT k%
+    k% = SkProminentPeak%(v!(), 1, LONGSAMPLES, p!)
+    Check (p! < .001), "a bump on a steeper slope has no prominence: got" + STR$(p!)
+    k% = SkDetrendedPeak%(v!(), 1, LONGSAMPLES, 30, 2, 40, h!)
+    Check (k% = 60), "the bump's middle: got" + STR$(k%)
+    CheckNear CDBL(h!), 11.66#, .02#, "the bump's height above the slope"
+    FOR k% = 1 TO LONGSAMPLES
+        v!(k%) = 1000 - 2 * k%
+        IF k% >= 60 THEN v!(k%) = v!(k%) + 100
+    NEXT k%
+    k% = SkDetrendedPeak%(v!(), 1, LONGSAMPLES, 30, 2, 40, h!)
+    Check (h! < .001), "a lamp's step on the slope is no bump: got" + STR$(h!)
+    k% = SkDetrendedPeak%(v!(), 1, 50, 30, 2, 40, h!)
+    Check (h! = 0 AND k% = 1), "too few readings for the window"
+END SUB
+
 SUB TestReadingFraction
     CheckNear CDBL(SkReadingFraction!(1, 10, .1, .2, .1)), 0#, .0001#, "before the arm starts"
     CheckNear CDBL(SkReadingFraction!(6, 10, .1, .2, .1)), .5#, .0001#, "block 6 is mid-move"
