@@ -108,3 +108,11 @@ def test_on_a_slack_arm_every_joint_ends_its_positive_way(program):
     assert arm._direction[:5] == [1, 1, 1, 1, 1]
     # Backlash would add up to 0.3 in here; offset and slip alone stay well under.
     assert run.verdict.register_error_in < 0.25
+
+
+def test_finds_the_point_with_the_leds_on_the_hand(program):
+    """The handout lets either transducer ride on the hand; SEARCH.BAS needs
+    no setting for it, because the light path is the same both ways."""
+    run = run_on_bench(program, scenario({"target": {"placement": "explicit", "hand_carries": "leds",
+                                                     "point": shell_point(-20.0, 18.8)}}))
+    assert run.verdict.success, run.verdict.text()
