@@ -84,6 +84,7 @@ DECLARE FUNCTION SkPeakIndex! (values!(), first%, last%, halfWidth%)
 DECLARE FUNCTION SkPeakPassed% (top!, floorBefore!, latest!, minRise!, dropShare!)
 DECLARE FUNCTION SkProminentPeak% (values!(), first%, last%, prominence!)
 DECLARE FUNCTION SkReadingFraction! (k%, n%, blockSec!, leadSec!, tailSec!)
+DECLARE FUNCTION SkSightElevation! (across!, up!, pitch!, reach!)
 DECLARE FUNCTION SkSmoothed! (values!(), first%, last%, k%, halfWidth%)
 '==== LIB/SERLINE.BAS: heading and DECLAREs ====
 ' SERLINE.BAS - time-outs that survive midnight, and CR-terminated replies
@@ -281,10 +282,13 @@ DECLARE SUB CfgDefaults ()
 '
 ' Phases.  1, first light: an azimuth sweep across the whole range at
 ' the small radius SCANRADIUS, where the LEDs are seen from up to about
-' 35 degrees away, then an elevation sweep through the brightest azimuth
-' on the first climb shell, where the peak is sharper (it stands out of
-' drifting room light sooner, and serves the climb as its elevation
-' sweep); each ends early once the light has peaked and fallen.  2, climb:
+' 35 degrees away; then, when that row saw the light clearly, a look up
+' and down with the wrist alone (SwLook%), which tells roughly how far up
+' or down the light is; then an elevation sweep through the brightest
+' azimuth on the first climb shell, where the peak is sharper (it stands
+' out of drifting room light sooner, and serves the climb as its
+' elevation sweep), over the look's range or else over all elevations;
+' each sweep ends early once the light has peaked and fallen.  2, climb:
 ' on the first climb shell an azimuth sweep, on the second one an azimuth
 ' and an elevation sweep, each centred on the last estimate; the peak must
 ' lie inside the sweep (otherwise the sweep is moved and repeated), and the
@@ -299,13 +303,15 @@ DECLARE FUNCTION SwClimb% (az!, el!, confirmed%)
 DECLARE FUNCTION SwFirstLight% (row%, found%, az!, el!)
 DECLARE FUNCTION SwGoTo% (az!, el!, radius!)
 DECLARE FUNCTION SwLine% (fromAz!, fromEl!, toAz!, toEl!, radius!, sp%, az!, el!)
+DECLARE FUNCTION SwLook% (peakAz!, el!, highEl!, lowEl!, looked%)
 DECLARE FUNCTION SwMessage$ ()
 DECLARE FUNCTION SwSegmentOf% (k%)
-DECLARE FUNCTION SwMove% (az!, el!, radius!, sp%, sampling%)
+DECLARE FUNCTION SwMove% (az!, el!, radius!, tilt!, sp%, sampling%)
 DECLARE FUNCTION SwStandsOut% ()
-DECLARE FUNCTION SwSweepTo% (az!, el!, radius!, sp%, segmentDeg!, stopEarly%)
+DECLARE FUNCTION SwSweepTo% (az!, el!, radius!, tilt!, sp%, segmentDeg!, stopEarly%)
 DECLARE FUNCTION SwTopInside% ()
 DECLARE FUNCTION SwTargetFor% (az!, el!, radius!, target AS ANY)
+DECLARE FUNCTION SwTilted% (tilt!, target AS ANY)
 DECLARE SUB SwBegin ()
 DECLARE SUB SwInit (searchStart!, blockReads%, blockSec!, dark!)
 DECLARE SUB SwPeak (az!, el!, strict%)
@@ -709,6 +715,28 @@ CONST SWPEAKWINDOW = 12
 ' over this many neighbours either side.
 CONST SWTRENDDEG = 25
 CONST SWTRENDSMOOTH = 3
+' First light's look up and down (SwLook%): the wrist tilts the hand from
+' at most SWLOOKUP degrees above the radius down to at most SWLOOKDOWN
+' below it (less where it cannot bend so far; tried SWLOOKSTEP apart), in
+' segments of SWLOOKSEGDEG.  The point lies between SWLOOKSHARE of the way
+' from the row to where the brightest look's line of sight meets the
+' reach shell and that place itself, give or take SWLOOKMARGIN degrees.
+CONST SWLOOKUP = 60
+CONST SWLOOKDOWN = -75
+CONST SWLOOKSTEP = 5
+CONST SWLOOKSEGDEG = 33
+' The look is taken where the row ended, if that is within SWLOOKAWAY
+' degrees of the row's peak (the light is broad there), else that far.
+CONST SWLOOKAWAY = 15
+' Room light grows as the cell tilts up towards the ceiling lamps and
+' falls as it tilts down.  In a bright room that change outweighs the
+' LEDs' (and a look then costs time or misleads), so there is no look
+' when the self-test's LEDs-off reading is above SWLOOKDARK counts (at
+' gain 1 about 20 lux on the bench's cell; the lit lab reads about 2500,
+' a room with 40 lux of daylight about 3100).
+CONST SWLOOKDARK = 2900
+CONST SWLOOKSHARE = .75
+CONST SWLOOKMARGIN = 4
 ' A peak this many readings from either end of a sweep may lie beyond it.
 CONST SWEDGE = 3
 ' The climb: how far inside the reach shell its two shells are (in), the
@@ -753,6 +781,8 @@ TYPE SweepRecord
     Az AS SINGLE
     El AS SINGLE
     Radius AS SINGLE
+    Tilt AS SINGLE
+    PeakTilt AS SINGLE
     Count AS INTEGER
     Segments AS INTEGER
     Top AS SINGLE
@@ -772,7 +802,8 @@ END TYPE
 DIM SHARED Sweep AS SweepRecord
 DIM SHARED SwReading(1 TO SWMAXREADINGS) AS SINGLE
 ' Per segment: its first reading, its number of readings, its text length
-' (for the lead time) and the poses it went from and to.
+' (for the lead time) and the poses it went from and to, with the hand's
+' tilt (SwTilted%).
 DIM SHARED SegFirst(1 TO SWMAXSEGMENTS) AS INTEGER
 DIM SHARED SegCount(1 TO SWMAXSEGMENTS) AS INTEGER
 DIM SHARED SegChars(1 TO SWMAXSEGMENTS) AS INTEGER
@@ -780,6 +811,8 @@ DIM SHARED SegFromAz(1 TO SWMAXSEGMENTS) AS SINGLE
 DIM SHARED SegFromEl(1 TO SWMAXSEGMENTS) AS SINGLE
 DIM SHARED SegToAz(1 TO SWMAXSEGMENTS) AS SINGLE
 DIM SHARED SegToEl(1 TO SWMAXSEGMENTS) AS SINGLE
+DIM SHARED SegFromTilt(1 TO SWMAXSEGMENTS) AS SINGLE
+DIM SHARED SegToTilt(1 TO SWMAXSEGMENTS) AS SINGLE
 DIM SHARED SwMessageText AS STRING
 '==== LIB/MAIN.BAS: module-level code ====
 
@@ -1325,6 +1358,30 @@ FUNCTION SkReadingFraction! (k%, n%, blockSec!, leadSec!, tailSec!)
         EXIT FUNCTION
     END IF
     SkReadingFraction! = SkClamp!(((k% - .5) * blockSec! - leadSec!) / moving!, 0, 1)
+END FUNCTION
+
+' Where a line of sight leaves the shell of radius reach! about the
+' shoulder: its elevation there, in degrees.  The line starts across!
+' inches out from the base axis and up! inches above the shoulder (a
+' point inside the shell, in the arm's vertical plane) and climbs at
+' pitch! degrees.  Beyond straight up or down it returns +-90.
+FUNCTION SkSightElevation! (across!, up!, pitch!, reach!)
+    DIM c#, s#, b#, q#, u#, outAcross#, outUp#
+    c# = COS(pitch! * SKPI / 180)
+    s# = SIN(pitch! * SKPI / 180)
+    ' The distance u# along the line to the shell solves
+    ' (across + u c)^2 + (up + u s)^2 = reach^2.
+    b# = across! * c# + up! * s#
+    q# = b# * b# - (CDBL(across!) * across! + CDBL(up!) * up! - CDBL(reach!) * reach!)
+    IF q# < 0 THEN q# = 0
+    u# = -b# + SQR(q#)
+    outAcross# = across! + u# * c#
+    outUp# = up! + u# * s#
+    IF outAcross# <= 0 THEN
+        SkSightElevation! = 90 * SGN(outUp#)
+    ELSE
+        SkSightElevation! = ATN(outUp# / outAcross#) * 180 / SKPI
+    END IF
 END FUNCTION
 
 ' Mean of the readings within halfWidth% of index k%, staying inside
@@ -2514,7 +2571,7 @@ END FUNCTION
 ' above the highest point searched to the lowest the fingertip may go
 ' there.  found% is false when neither saw the light rise by MINSIGNAL.
 FUNCTION SwFirstLight% (row%, found%, az!, el!)
-    DIM status%, lowest!, rowEl!, fromAz!, toAz!, radius!
+    DIM status%, lowest!, rowEl!, fromAz!, toAz!, radius!, highEl!, lowEl!, looked%
     found% = 0
     lowest! = SkLowestElevation!(Setting.Reach, Setting.MinHeight, KINSHOULDERHEIGHT)
     SELECT CASE row%
@@ -2541,7 +2598,7 @@ FUNCTION SwFirstLight% (row%, found%, az!, el!)
         ' only grows) saves the row.  Home counts as azimuth 0.
         Sweep.Az = 0
         Sweep.El = rowEl!
-        status% = SwMove%(fromAz!, rowEl!, Setting.ScanRadius, ROBAUTOSPEED, -1)
+        status% = SwMove%(fromAz!, rowEl!, Setting.ScanRadius, 0, ROBAUTOSPEED, -1)
     ELSE
         status% = SwGoTo%(fromAz!, rowEl!, Setting.ScanRadius)
     END IF
@@ -2552,7 +2609,7 @@ FUNCTION SwFirstLight% (row%, found%, az!, el!)
     IF NOT SkPeakPassed%(Sweep.Top, Sweep.FloorBefore, Sweep.Latest, Setting.MinSignal, SWDROPSHARE) THEN
         SwShow "first light: azimuth sweep" + STR$(row%)
         SwBegin
-        status% = SwSweepTo%(toAz!, rowEl!, Setting.ScanRadius, ROBAUTOSPEED, SWSEGMENTDEG, -1)
+        status% = SwSweepTo%(toAz!, rowEl!, Setting.ScanRadius, 0, ROBAUTOSPEED, SWSEGMENTDEG, -1)
         IF status% <> ROBOK THEN
             SwFirstLight% = status%
             EXIT FUNCTION
@@ -2568,20 +2625,53 @@ FUNCTION SwFirstLight% (row%, found%, az!, el!)
         EXIT FUNCTION
     END IF
 
+    ' The look tells roughly how far up or down the light is, so that the
+    ' elevation sweep can be short; without it the sweep covers all.  In
+    ' bright room light, or after a faint row, there is no look.
+    looked% = 0
+    IF Sweep.Top - Sweep.FloorBefore >= Setting.MinSignal AND Sweep.Dark < SWLOOKDARK THEN
+        status% = SwLook%(az!, rowEl!, highEl!, lowEl!, looked%)
+        IF status% <> ROBOK THEN
+            SwFirstLight% = status%
+            EXIT FUNCTION
+        END IF
+    END IF
     SwShow "first light: elevation sweep"
     radius! = Setting.Reach - SWCLIMBDEPTH1
-    status% = SwGoTo%(az!, Setting.ElMax + SWELEVMARGIN, radius!)
-    IF status% <> ROBOK THEN
-        SwFirstLight% = status%
-        EXIT FUNCTION
+    lowest! = SkLowestElevation!(radius!, Setting.MinHeight, KINSHOULDERHEIGHT)
+    IF looked% THEN
+        status% = SwGoTo%(az!, highEl!, radius!)
+        IF status% = ROBOK THEN
+            SwBegin
+            status% = SwSweepTo%(az!, SkClamp!(lowEl!, lowest!, highEl!), radius!, 0, ROBAUTOSPEED, SWSEGMENTDEG, -1)
+        END IF
+        ' Not yet past the peak: the light lies lower still.
+        IF status% = ROBOK AND NOT SkPeakPassed%(Sweep.Top, Sweep.FloorBefore, Sweep.Latest, Setting.MinSignal, SWDROPSHARE) THEN
+            status% = SwSweepTo%(az!, lowest!, radius!, 0, ROBAUTOSPEED, SWSEGMENTDEG, -1)
+        END IF
+        IF status% <> ROBOK THEN
+            SwFirstLight% = status%
+            EXIT FUNCTION
+        END IF
+        SwPeak az!, el!, -1
+        ' Brightest at the start, the light lies higher than the look said;
+        ' no clear rise, the look was misled (room light, a reflection).
+        IF Sweep.TopAt <= SWEDGE OR Sweep.Top - Sweep.FloorBefore < Setting.MinSignal / SWELEVSHARE THEN looked% = 0
     END IF
-    SwBegin
-    status% = SwSweepTo%(az!, SkLowestElevation!(radius!, Setting.MinHeight, KINSHOULDERHEIGHT), radius!, ROBAUTOSPEED, SWSEGMENTDEG, -1)
-    IF status% <> ROBOK THEN
-        SwFirstLight% = status%
-        EXIT FUNCTION
+    IF NOT looked% THEN
+        status% = SwGoTo%(az!, Setting.ElMax + SWELEVMARGIN, radius!)
+        IF status% <> ROBOK THEN
+            SwFirstLight% = status%
+            EXIT FUNCTION
+        END IF
+        SwBegin
+        status% = SwSweepTo%(az!, lowest!, radius!, 0, ROBAUTOSPEED, SWSEGMENTDEG, -1)
+        IF status% <> ROBOK THEN
+            SwFirstLight% = status%
+            EXIT FUNCTION
+        END IF
+        SwPeak az!, el!, -1
     END IF
-    SwPeak az!, el!, -1
     ' In a bright room the cell is high on its curve, where the LEDs add
     ' few counts; a half-size rise will do here, since the climb checks it.
     IF Sweep.Top - Sweep.FloorBefore < Setting.MinSignal / SWELEVSHARE THEN
@@ -2595,7 +2685,7 @@ END FUNCTION
 ' Moves the hand to shell pose (az!, el!, radius!) at the fastest safe
 ' speed, without reading the sensor.
 FUNCTION SwGoTo% (az!, el!, radius!)
-    SwGoTo% = SwMove%(az!, el!, radius!, ROBAUTOSPEED, 0)
+    SwGoTo% = SwMove%(az!, el!, radius!, 0, ROBAUTOSPEED, 0)
 END FUNCTION
 
 ' Sets up the sweeps: the search's start (a TIMER value, for the status
@@ -2654,7 +2744,7 @@ FUNCTION SwLine% (fromAz!, fromEl!, toAz!, toEl!, radius!, sp%, az!, el!)
         EXIT FUNCTION
     END IF
     SwBegin
-    status% = SwSweepTo%(toAz!, toEl!, radius!, sp%, 0, 0)
+    status% = SwSweepTo%(toAz!, toEl!, radius!, 0, sp%, 0, 0)
     IF status% = ROBOK THEN SwPeak az!, el!, 0
     SwLine% = status%
 END FUNCTION
@@ -2664,14 +2754,92 @@ FUNCTION SwMessage$ ()
     SwMessage$ = SwMessageText
 END FUNCTION
 
-' Moves to shell pose (az!, el!, radius!) at speed code sp% (or the fastest
+' First light's look up and down, on the SCANRADIUS shell at elevation
+' el! near the row's peak peakAz! (where the row ended, SWLOOKAWAY):
+' the wrist alone tilts the hand from up to down (it turns about four
+' times faster per degree than the shoulder and elbow can move the hand
+' up or down), and the cell sees most light when it looks about at the
+' LEDs.  The line of sight of the brightest look meets the reach shell at
+' an elevation sight; tilting also carries the cell further into the
+' LEDs' beam, which puts that place beyond the point, so the point lies
+' between SWLOOKSHARE of the way from el! to it and the place itself.
+' Returns that range (with SWLOOKMARGIN) in highEl!, lowEl!; looked% is
+' false when the brightest look lay at an end or did not stand out.
+FUNCTION SwLook% (peakAz!, el!, highEl!, lowEl!, looked%)
+    DIM target AS StepRecord, pose AS PoseRecord
+    DIM status%, topTilt!, bottomTilt!, az!, lookEl!, sight!, near!
+    looked% = 0
+    az! = SkClamp!(Sweep.Az, peakAz! - SWLOOKAWAY, peakAz! + SWLOOKAWAY)
+    topTilt! = SWLOOKUP
+    DO WHILE topTilt! > 0
+        status% = SwTargetFor%(az!, el!, Setting.ScanRadius, target)
+        IF status% = ROBOK THEN status% = SwTilted%(topTilt!, target)
+        IF status% = ROBOK THEN EXIT DO
+        topTilt! = topTilt! - SWLOOKSTEP
+    LOOP
+    bottomTilt! = SWLOOKDOWN
+    DO WHILE bottomTilt! < 0
+        status% = SwTargetFor%(az!, el!, Setting.ScanRadius, target)
+        IF status% = ROBOK THEN status% = SwTilted%(bottomTilt!, target)
+        IF status% = ROBOK THEN EXIT DO
+        bottomTilt! = bottomTilt! + SWLOOKSTEP
+    LOOP
+    SwLook% = ROBOK
+    IF topTilt! <= 0 OR bottomTilt! >= 0 THEN EXIT FUNCTION
+    SwShow "first light: look up and down"
+    ' Looking up first, where the hand is: light that only grows all the
+    ' way up lies higher than the look can see, and the elevation sweep
+    ' from the top is next.  When the row ended far beyond its peak, the
+    ' wrist tilts up on the way back, unread.
+    IF az! <> Sweep.Az THEN
+        status% = SwMove%(az!, el!, Setting.ScanRadius, topTilt!, ROBAUTOSPEED, 0)
+    ELSE
+        SwBegin
+        status% = SwSweepTo%(az!, el!, Setting.ScanRadius, topTilt!, ROBAUTOSPEED, 0, 0)
+        IF status% = ROBOK THEN
+            SwPeak az!, lookEl!, 0
+            IF Sweep.TopAt > Sweep.Count - SWEDGE AND Sweep.Top - Sweep.FloorBefore >= Setting.MinSignal / SWFAINTSHARE THEN EXIT FUNCTION
+        END IF
+    END IF
+    IF status% = ROBOK THEN
+        SwBegin
+        status% = SwSweepTo%(az!, el!, Setting.ScanRadius, bottomTilt!, ROBAUTOSPEED, SWLOOKSEGDEG, -1)
+    END IF
+    IF status% <> ROBOK THEN
+        SwLook% = status%
+        EXIT FUNCTION
+    END IF
+    ' Room light also changes with the tilt (the ceiling lamps are above):
+    ' the LEDs must stand out by MINSIGNAL, as they did in the row.
+    SwPeak az!, lookEl!, -1
+    IF NOT SwTopInside% OR Sweep.Top - Sweep.FloorBefore < Setting.MinSignal THEN EXIT FUNCTION
+    status% = SwTargetFor%(az!, el!, Setting.ScanRadius, target)
+    IF status% = ROBOK THEN status% = SwTilted%(Sweep.PeakTilt, target)
+    IF status% <> ROBOK THEN EXIT FUNCTION
+    KinForward target, KINROLLARM, pose
+    sight! = SkSightElevation!(SQR(pose.X * pose.X + pose.Y * pose.Y), pose.Z - KINSHOULDERHEIGHT, pose.Pitch, Setting.Reach)
+    near! = el! + SWLOOKSHARE * (sight! - el!)
+    IF sight! > near! THEN
+        highEl! = sight! + SWLOOKMARGIN
+        lowEl! = near! - SWLOOKMARGIN
+    ELSE
+        highEl! = near! + SWLOOKMARGIN
+        lowEl! = sight! - SWLOOKMARGIN
+    END IF
+    highEl! = SkClamp!(highEl!, SWELEVMIN, Setting.ElMax + SWELEVMARGIN)
+    looked% = -1
+END FUNCTION
+
+' Moves to shell pose (az!, el!, radius!), the hand tilted by tilt! degrees
+' (SwTilted%; 0 along the radius), at speed code sp% (or the fastest
 ' safe speed, ROBAUTOSPEED; never faster than that).  With sampling% the
 ' converter is read while the arm moves and the move becomes the next
 ' segment of the current sweep.
-FUNCTION SwMove% (az!, el!, radius!, sp%, sampling%)
+FUNCTION SwMove% (az!, el!, radius!, tilt!, sp%, sampling%)
     DIM target AS StepRecord, moveSteps AS StepRecord
     DIM status%, readStatus%, speed%, safe%, segNo%, value!, started!, seconds!, blocks%
     status% = SwTargetFor%(az!, el!, radius!, target)
+    IF status% = ROBOK AND tilt! <> 0 THEN status% = SwTilted%(tilt!, target)
     IF status% <> ROBOK THEN
         SwMove% = status%
         EXIT FUNCTION
@@ -2695,6 +2863,8 @@ FUNCTION SwMove% (az!, el!, radius!, sp%, sampling%)
         SegFromEl(segNo%) = Sweep.El
         SegToAz(segNo%) = az!
         SegToEl(segNo%) = el!
+        SegFromTilt(segNo%) = Sweep.Tilt
+        SegToTilt(segNo%) = tilt!
     END IF
     started! = TIMER
     status% = RobStartMoveTo%(speed%, target)
@@ -2735,6 +2905,7 @@ FUNCTION SwMove% (az!, el!, radius!, sp%, sampling%)
     Sweep.Az = az!
     Sweep.El = el!
     Sweep.Radius = radius!
+    Sweep.Tilt = tilt!
     IF readStatus% <> ROBOK THEN
         SwMove% = readStatus%
         EXIT FUNCTION
@@ -2760,7 +2931,8 @@ END FUNCTION
 ' (SkProminentPeak%).  With strict% false, when nothing stands out even
 ' by a faint rise, it is the reading that rose most instead (a climb sweep
 ' whose peak lies beyond its end rises to the end, and must be moved that
-' way).  Top, TopAt and FloorBefore are set to the one taken.
+' way).  Top, TopAt and FloorBefore are set to the one taken, and PeakTilt
+' to the hand's tilt there.
 SUB SwPeak (az!, el!, strict%)
     DIM first%, last%, at!, k%, segNo%, n%, f!, lead!, tail!, prominence!
     IF Sweep.Count = 0 THEN EXIT SUB
@@ -2792,6 +2964,7 @@ SUB SwPeak (az!, el!, strict%)
     f! = SkClamp!(f!, 0, 1)
     az! = SegFromAz(segNo%) + f! * (SegToAz(segNo%) - SegFromAz(segNo%))
     el! = SegFromEl(segNo%) + f! * (SegToEl(segNo%) - SegFromEl(segNo%))
+    Sweep.PeakTilt = SegFromTilt(segNo%) + f! * (SegToTilt(segNo%) - SegFromTilt(segNo%))
 END SUB
 
 ' The segment of the current sweep that reading k% belongs to.
@@ -2829,22 +3002,25 @@ SUB SwShow (phase$)
     MapStatus phase$, ElapsedSince!(Sweep.Started), Sweep.Best, Sweep.Az, Sweep.El, Sweep.Radius
 END SUB
 
-' A sampled sweep from where the hand is to (az!, el!, radius!), in
-' segments of at most segmentDeg! degrees (0: one segment).  With
-' stopEarly% it ends once the light has peaked and fallen back.
-FUNCTION SwSweepTo% (az!, el!, radius!, sp%, segmentDeg!, stopEarly%)
-    DIM parts%, k%, status%, fromAz!, fromEl!, f!, span!
+' A sampled sweep from where the hand is to (az!, el!, radius!) with the
+' hand tilted by tilt!, in segments of at most segmentDeg! degrees (0:
+' one segment).  With stopEarly% it ends once the light has peaked and
+' fallen back.
+FUNCTION SwSweepTo% (az!, el!, radius!, tilt!, sp%, segmentDeg!, stopEarly%)
+    DIM parts%, k%, status%, fromAz!, fromEl!, fromTilt!, f!, span!
     fromAz! = Sweep.Az
     fromEl! = Sweep.El
+    fromTilt! = Sweep.Tilt
     span! = ABS(az! - fromAz!)
     IF ABS(el! - fromEl!) > span! THEN span! = ABS(el! - fromEl!)
+    IF ABS(tilt! - fromTilt!) > span! THEN span! = ABS(tilt! - fromTilt!)
     parts% = 1
     IF segmentDeg! > 0 THEN parts% = INT(span! / segmentDeg! + .999)
     IF parts% < 1 THEN parts% = 1
     IF parts% > SWMAXSEGMENTS THEN parts% = SWMAXSEGMENTS
     FOR k% = 1 TO parts%
         f! = k% / parts%
-        status% = SwMove%(fromAz! + f! * (az! - fromAz!), fromEl! + f! * (el! - fromEl!), radius!, sp%, -1)
+        status% = SwMove%(fromAz! + f! * (az! - fromAz!), fromEl! + f! * (el! - fromEl!), radius!, fromTilt! + f! * (tilt! - fromTilt!), sp%, -1)
         IF status% <> ROBOK THEN
             SwSweepTo% = status%
             EXIT FUNCTION
@@ -2870,6 +3046,23 @@ FUNCTION SwTargetFor% (az!, el!, radius!, target AS StepRecord)
         EXIT FUNCTION
     END IF
     SwTargetFor% = ROBOK
+END FUNCTION
+
+' Tilts the hand of registers target by tilt! degrees (up when positive)
+' with the wrist alone: the hand stays where it is and looks elsewhere.
+' SWUNREACHABLE when the wrist cannot bend so far there.
+FUNCTION SwTilted% (tilt!, target AS StepRecord)
+    DIM pose AS PoseRecord, check AS StepRecord, turn&
+    turn& = KinRound&(KINSTEPSWRIST * tilt! / KINDEGPERRAD)
+    target.J4 = target.J4 + turn&
+    target.J5 = target.J5 + turn&
+    KinForward target, KINROLLARM, pose
+    IF KinBackward%(pose, KINROLLARM, check) <> KINOK THEN
+        SwMessageText = "Cannot tilt the hand" + STR$(INT(tilt! + .5)) + " degrees: " + KinDetail$
+        SwTilted% = SWUNREACHABLE
+        EXIT FUNCTION
+    END IF
+    SwTilted% = ROBOK
 END FUNCTION
 '==== LIB/MAIN.BAS: SUBs and FUNCTIONs ====
 

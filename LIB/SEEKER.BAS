@@ -23,6 +23,7 @@ DECLARE FUNCTION SkPeakIndex! (values!(), first%, last%, halfWidth%)
 DECLARE FUNCTION SkPeakPassed% (top!, floorBefore!, latest!, minRise!, dropShare!)
 DECLARE FUNCTION SkProminentPeak% (values!(), first%, last%, prominence!)
 DECLARE FUNCTION SkReadingFraction! (k%, n%, blockSec!, leadSec!, tailSec!)
+DECLARE FUNCTION SkSightElevation! (across!, up!, pitch!, reach!)
 DECLARE FUNCTION SkSmoothed! (values!(), first%, last%, k%, halfWidth%)
 
 CONST SKPI = 3.141592653589793#
@@ -202,6 +203,30 @@ FUNCTION SkReadingFraction! (k%, n%, blockSec!, leadSec!, tailSec!)
         EXIT FUNCTION
     END IF
     SkReadingFraction! = SkClamp!(((k% - .5) * blockSec! - leadSec!) / moving!, 0, 1)
+END FUNCTION
+
+' Where a line of sight leaves the shell of radius reach! about the
+' shoulder: its elevation there, in degrees.  The line starts across!
+' inches out from the base axis and up! inches above the shoulder (a
+' point inside the shell, in the arm's vertical plane) and climbs at
+' pitch! degrees.  Beyond straight up or down it returns +-90.
+FUNCTION SkSightElevation! (across!, up!, pitch!, reach!)
+    DIM c#, s#, b#, q#, u#, outAcross#, outUp#
+    c# = COS(pitch! * SKPI / 180)
+    s# = SIN(pitch! * SKPI / 180)
+    ' The distance u# along the line to the shell solves
+    ' (across + u c)^2 + (up + u s)^2 = reach^2.
+    b# = across! * c# + up! * s#
+    q# = b# * b# - (CDBL(across!) * across! + CDBL(up!) * up! - CDBL(reach!) * reach!)
+    IF q# < 0 THEN q# = 0
+    u# = -b# + SQR(q#)
+    outAcross# = across! + u# * c#
+    outUp# = up! + u# * s#
+    IF outAcross# <= 0 THEN
+        SkSightElevation! = 90 * SGN(outUp#)
+    ELSE
+        SkSightElevation! = ATN(outUp# / outAcross#) * 180 / SKPI
+    END IF
 END FUNCTION
 
 ' Mean of the readings within halfWidth% of index k%, staying inside

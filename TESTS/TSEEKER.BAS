@@ -29,6 +29,7 @@ DECLARE FUNCTION SkPeakIndex! (values!(), first%, last%, halfWidth%)
 DECLARE FUNCTION SkPeakPassed% (top!, floorBefore!, latest!, minRise!, dropShare!)
 DECLARE FUNCTION SkProminentPeak% (values!(), first%, last%, prominence!)
 DECLARE FUNCTION SkReadingFraction! (k%, n%, blockSec!, leadSec!, tailSec!)
+DECLARE FUNCTION SkSightElevation! (across!, up!, pitch!, reach!)
 DECLARE FUNCTION SkSmoothed! (values!(), first%, last%, k%, halfWidth%)
 '==== LIB/TESTKIT.BAS: heading and DECLAREs ====
 ' TESTKIT.BAS - the checks and the summary line shared by the BASIC unit
@@ -60,6 +61,7 @@ DECLARE SUB TestPeakIndex ()
 DECLARE SUB TestPeakPassed ()
 DECLARE SUB TestProminentPeak ()
 DECLARE SUB TestReadingFraction ()
+DECLARE SUB TestSight ()
 DECLARE SUB TestSmoothed ()
 '==== LIB/SEEKER.BAS: module-level code ====
 
@@ -84,6 +86,7 @@ TestPeakPassed
 TestProminentPeak
 TestDetrendedPeak
 TestReadingFraction
+TestSight
 TestSummary
 '==== LIB/SEEKER.BAS: SUBs and FUNCTIONs ====
 
@@ -260,6 +263,30 @@ FUNCTION SkReadingFraction! (k%, n%, blockSec!, leadSec!, tailSec!)
     SkReadingFraction! = SkClamp!(((k% - .5) * blockSec! - leadSec!) / moving!, 0, 1)
 END FUNCTION
 
+' Where a line of sight leaves the shell of radius reach! about the
+' shoulder: its elevation there, in degrees.  The line starts across!
+' inches out from the base axis and up! inches above the shoulder (a
+' point inside the shell, in the arm's vertical plane) and climbs at
+' pitch! degrees.  Beyond straight up or down it returns +-90.
+FUNCTION SkSightElevation! (across!, up!, pitch!, reach!)
+    DIM c#, s#, b#, q#, u#, outAcross#, outUp#
+    c# = COS(pitch! * SKPI / 180)
+    s# = SIN(pitch! * SKPI / 180)
+    ' The distance u# along the line to the shell solves
+    ' (across + u c)^2 + (up + u s)^2 = reach^2.
+    b# = across! * c# + up! * s#
+    q# = b# * b# - (CDBL(across!) * across! + CDBL(up!) * up! - CDBL(reach!) * reach!)
+    IF q# < 0 THEN q# = 0
+    u# = -b# + SQR(q#)
+    outAcross# = across! + u# * c#
+    outUp# = up! + u# * s#
+    IF outAcross# <= 0 THEN
+        SkSightElevation! = 90 * SGN(outUp#)
+    ELSE
+        SkSightElevation! = ATN(outUp# / outAcross#) * 180 / SKPI
+    END IF
+END FUNCTION
+
 ' Mean of the readings within halfWidth% of index k%, staying inside
 ' first% to last% (the window shrinks at the ends).
 FUNCTION SkSmoothed! (values!(), first%, last%, k%, halfWidth%)
@@ -421,4 +448,18 @@ SUB TestSmoothed
     CheckNear CDBL(SkSmoothed!(v!(), 1, 5, 1, 1)), 2.5#, .0001#, "mean of 1, 4 at the start"
     CheckNear CDBL(SkSmoothed!(v!(), 1, 5, 5, 2)), 50# / 3#, .0001#, "mean of 9, 16, 25 at the end"
     CheckNear CDBL(SkSmoothed!(v!(), 1, 5, 2, 0)), 4#, 0#, "no smoothing"
+END SUB
+
+' Where a line of sight leaves the 17.5 in shell.  From the shoulder, or
+' from a point on the radius looking along it, the line leaves at its own
+' pitch.  Looking level from 10 in out and 5 in up it leaves 5 in up:
+' sin(elevation) = 5 / 17.5.  Looking 30 degrees down from there it
+' meets the shell after 8.645 in (the root of u^2 + 2u(10 cos 30 - 5 sin
+' 30) + 125 - 17.5^2 = 0), 0.677 in up and 17.487 in out: 2.218 degrees.
+SUB TestSight
+    CheckNear CDBL(SkSightElevation!(0, 0, 30, 17.5)), 30#, .001#, "sight from the shoulder"
+    CheckNear CDBL(SkSightElevation!(8.927, 3.249, 20, 17.5)), 20#, .01#, "sight along the radius"
+    CheckNear CDBL(SkSightElevation!(10, 5, 0, 17.5)), 16.60#, .01#, "level sight"
+    CheckNear CDBL(SkSightElevation!(10, 5, -30, 17.5)), 2.218#, .005#, "sight 30 degrees down"
+    CheckNear CDBL(SkSightElevation!(0, 0, 90, 17.5)), 90#, .01#, "sight straight up"
 END SUB

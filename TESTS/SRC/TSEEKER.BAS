@@ -13,6 +13,7 @@ DECLARE SUB TestPeakIndex ()
 DECLARE SUB TestPeakPassed ()
 DECLARE SUB TestProminentPeak ()
 DECLARE SUB TestReadingFraction ()
+DECLARE SUB TestSight ()
 DECLARE SUB TestSmoothed ()
 
 CONST SAMPLES = 40
@@ -25,6 +26,7 @@ TestPeakPassed
 TestProminentPeak
 TestDetrendedPeak
 TestReadingFraction
+TestSight
 TestSummary
 
 ' The arcsine, clamping, and the lowest elevation of the search region.
@@ -146,4 +148,18 @@ SUB TestSmoothed
     CheckNear CDBL(SkSmoothed!(v!(), 1, 5, 1, 1)), 2.5#, .0001#, "mean of 1, 4 at the start"
     CheckNear CDBL(SkSmoothed!(v!(), 1, 5, 5, 2)), 50# / 3#, .0001#, "mean of 9, 16, 25 at the end"
     CheckNear CDBL(SkSmoothed!(v!(), 1, 5, 2, 0)), 4#, 0#, "no smoothing"
+END SUB
+
+' Where a line of sight leaves the 17.5 in shell.  From the shoulder, or
+' from a point on the radius looking along it, the line leaves at its own
+' pitch.  Looking level from 10 in out and 5 in up it leaves 5 in up:
+' sin(elevation) = 5 / 17.5.  Looking 30 degrees down from there it
+' meets the shell after 8.645 in (the root of u^2 + 2u(10 cos 30 - 5 sin
+' 30) + 125 - 17.5^2 = 0), 0.677 in up and 17.487 in out: 2.218 degrees.
+SUB TestSight
+    CheckNear CDBL(SkSightElevation!(0, 0, 30, 17.5)), 30#, .001#, "sight from the shoulder"
+    CheckNear CDBL(SkSightElevation!(8.927, 3.249, 20, 17.5)), 20#, .01#, "sight along the radius"
+    CheckNear CDBL(SkSightElevation!(10, 5, 0, 17.5)), 16.60#, .01#, "level sight"
+    CheckNear CDBL(SkSightElevation!(10, 5, -30, 17.5)), 2.218#, .005#, "sight 30 degrees down"
+    CheckNear CDBL(SkSightElevation!(0, 0, 90, 17.5)), 90#, .01#, "sight straight up"
 END SUB

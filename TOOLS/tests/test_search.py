@@ -116,3 +116,45 @@ def test_finds_the_point_with_the_leds_on_the_hand(program):
     run = run_on_bench(program, scenario({"target": {"placement": "explicit", "hand_carries": "leds",
                                                      "point": shell_point(-20.0, 18.8)}}))
     assert run.verdict.success, run.verdict.text()
+
+
+def _largest_downward_tilt(run) -> float:
+    """Degrees the hand pointed below its own radius at most during the
+    search, from the moment it first pointed along it (at home it points
+    down at the table)."""
+    from labbench import kinematics
+    bench, worst, along = run.bench, 0.0, False
+    for t in bench.trace.pose_times():
+        if t < (run.search_start or 0.0):
+            continue
+        pose = bench.robot.pose(t)
+        x, y, z = pose.tip
+        elevation = math.atan2(z - SHOULDER_HEIGHT, math.hypot(x, y))
+        pitch, _ = kinematics.pitch_roll(pose.joints)
+        tilt = math.degrees(elevation - pitch)
+        along = along or abs(tilt) < 2.0
+        if along:
+            worst = max(worst, tilt)
+    return worst
+
+
+def test_first_light_looks_down_with_the_wrist_in_the_lit_lab(program):
+    """A point below the row: the wrist tilts the hand down to find how far
+    below (README section 3), and the search still ends on the point."""
+    run = run_on_bench(program, scenario({"target": {"placement": "explicit",
+                                                     "point": shell_point(20.0, -8.7)}}))
+    assert run.verdict.success, run.verdict.text()
+    assert "look up and down" in run.transcript
+    assert _largest_downward_tilt(run) > 30.0
+
+
+def test_no_look_in_a_bright_room(program):
+    """In 40 lux of room light tilting the cell changes the room light more
+    than the LEDs' light, so the search keeps the hand along the radius."""
+    base = load_profile("bright-flicker")
+    run = run_on_bench(program, base.with_overrides({
+        "events": list(base.raw.get("events", [])) + OPERATOR_KEYS,
+        "target": {"placement": "explicit", "point": shell_point(20.0, -8.7)}}))
+    assert run.verdict.success, run.verdict.text()
+    assert "look up and down" not in run.transcript
+    assert _largest_downward_tilt(run) < 5.0
