@@ -337,8 +337,10 @@ def _check_mechanics(params: MechanicsParams) -> None:
         ("backlash", all(v >= 0.0 for v in p.backlash), "must not be negative"),
         ("slip_rate", all(0.0 <= v <= 1.0 for v in p.slip_rate), "must lie in [0, 1] per half-step"),
         ("slip_size", p.slip_size >= 0.0, "must not be negative"),
-        # A ramp of hours would round a move's profile away to nothing; steppers ramp in ms.
-        ("ramp_time", 0.0 <= p.ramp_time <= 10.0, "must lie in 0..10 s"),
+        # A ramp of hours would round a move's profile away to nothing, and one
+        # of 1e-308 s overflows its acceleration; steppers ramp in ms.
+        ("ramp_time", p.ramp_time == 0.0 or 1e-3 <= p.ramp_time <= 10.0,
+         "must be 0 (no ramp) or lie in 1 ms..10 s"),
         ("ramp_start_rate", p.ramp_start_rate >= 0.0, "must not be negative"),
         ("base_limit_deg", p.base_limit_deg >= 0.0, "must not be negative"),
         ("shoulder_limits_deg", p.shoulder_limits_deg[0] <= p.shoulder_limits_deg[1], "must be (low, high)"),

@@ -87,9 +87,12 @@ class PhotocellParams:
     def validate(self) -> list[str]:
         """Plain-words problems with these values (empty when they make sense)."""
         problems = []
-        for name in ("r10_ohm", "dark_ohm", "supply_v", "load_ohm"):
-            if getattr(self, name) <= 0.0:
-                problems.append(f"photocell.{name} must be positive")
+        # Resistances of real parts; a 1e-308 ohm cell overflows the divider.
+        for name in ("r10_ohm", "dark_ohm", "load_ohm"):
+            if not 1.0 <= getattr(self, name) <= 1e12:
+                problems.append(f"photocell.{name} must lie between 1 ohm and 1e12 ohm")
+        if not 0.0 < self.supply_v <= 1000.0:
+            problems.append("photocell.supply_v must lie in (0, 1000] V")
         for name in ("rise_tau_s", "decay_tau_s", "fast_tau_s"):
             if not 1e-4 <= getattr(self, name) <= 60.0:
                 problems.append(f"photocell.{name} must lie between 0.1 ms and 60 s")

@@ -382,3 +382,14 @@ def test_verdict_says_how_far_the_registers_are_from_the_true_hand():
     v = off_home.verdict(search_start=0.0, end_time=t)
     # 24 half-steps of shoulder alone are about 0.02 rad: a quarter inch at the hand.
     assert v.register_error_in > 0.25
+
+
+@pytest.mark.parametrize("override", [
+    # Found by the property test above: a subnormal resistance made the
+    # converter's counts NaN, a subnormal ramp overflowed the acceleration.
+    {"photocell": {"r10_ohm": 2.2250738585072014e-308}},
+    {"mechanics": {"ramp_time": 2.2250738585072014e-308}},
+])
+def test_subnormal_values_are_refused_in_plain_words(override):
+    with pytest.raises(ScenarioError, match="must"):
+        Bench(load_profile("nominal", override))
