@@ -312,6 +312,7 @@ DECLARE FUNCTION SwSweepTo% (az!, el!, radius!, tilt!, sp%, segmentDeg!, stopEar
 DECLARE FUNCTION SwTopInside% ()
 DECLARE FUNCTION SwTargetFor% (az!, el!, radius!, target AS ANY)
 DECLARE FUNCTION SwTilted% (tilt!, target AS ANY)
+DECLARE FUNCTION SwTiltLimit! (az!, el!, tilt!)
 DECLARE SUB SwBegin ()
 DECLARE SUB SwInit (searchStart!, blockReads%, blockSec!, dark!)
 DECLARE SUB SwPeak (az!, el!, strict%)
@@ -2571,7 +2572,7 @@ END FUNCTION
 ' above the highest point searched to the lowest the fingertip may go
 ' there.  found% is false when neither saw the light rise by MINSIGNAL.
 FUNCTION SwFirstLight% (row%, found%, az!, el!)
-    DIM status%, lowest!, rowEl!, fromAz!, toAz!, radius!, highEl!, lowEl!, looked%
+    DIM status%, lowest!, rowEl!, fromAz!, toAz!, radius!, highEl!, lowEl!, looked%, floorEl!
     found% = 0
     lowest! = SkLowestElevation!(Setting.Reach, Setting.MinHeight, KINSHOULDERHEIGHT)
     SELECT CASE row%
@@ -2638,16 +2639,16 @@ FUNCTION SwFirstLight% (row%, found%, az!, el!)
     END IF
     SwShow "first light: elevation sweep"
     radius! = Setting.Reach - SWCLIMBDEPTH1
-    lowest! = SkLowestElevation!(radius!, Setting.MinHeight, KINSHOULDERHEIGHT)
+    floorEl! = SkLowestElevation!(radius!, Setting.MinHeight, KINSHOULDERHEIGHT)
     IF looked% THEN
         status% = SwGoTo%(az!, highEl!, radius!)
         IF status% = ROBOK THEN
             SwBegin
-            status% = SwSweepTo%(az!, SkClamp!(lowEl!, lowest!, highEl!), radius!, 0, ROBAUTOSPEED, SWSEGMENTDEG, -1)
+            status% = SwSweepTo%(az!, SkClamp!(lowEl!, floorEl!, highEl!), radius!, 0, ROBAUTOSPEED, SWSEGMENTDEG, -1)
         END IF
         ' Not yet past the peak: the light lies lower still.
         IF status% = ROBOK AND NOT SkPeakPassed%(Sweep.Top, Sweep.FloorBefore, Sweep.Latest, Setting.MinSignal, SWDROPSHARE) THEN
-            status% = SwSweepTo%(az!, lowest!, radius!, 0, ROBAUTOSPEED, SWSEGMENTDEG, -1)
+            status% = SwSweepTo%(az!, floorEl!, radius!, 0, ROBAUTOSPEED, SWSEGMENTDEG, -1)
         END IF
         IF status% <> ROBOK THEN
             SwFirstLight% = status%
@@ -2665,7 +2666,7 @@ FUNCTION SwFirstLight% (row%, found%, az!, el!)
             EXIT FUNCTION
         END IF
         SwBegin
-        status% = SwSweepTo%(az!, lowest!, radius!, 0, ROBAUTOSPEED, SWSEGMENTDEG, -1)
+        status% = SwSweepTo%(az!, floorEl!, radius!, 0, ROBAUTOSPEED, SWSEGMENTDEG, -1)
         IF status% <> ROBOK THEN
             SwFirstLight% = status%
             EXIT FUNCTION
@@ -2770,22 +2771,10 @@ FUNCTION SwLook% (peakAz!, el!, highEl!, lowEl!, looked%)
     DIM status%, topTilt!, bottomTilt!, az!, lookEl!, sight!, near!
     looked% = 0
     az! = SkClamp!(Sweep.Az, peakAz! - SWLOOKAWAY, peakAz! + SWLOOKAWAY)
-    topTilt! = SWLOOKUP
-    DO WHILE topTilt! > 0
-        status% = SwTargetFor%(az!, el!, Setting.ScanRadius, target)
-        IF status% = ROBOK THEN status% = SwTilted%(topTilt!, target)
-        IF status% = ROBOK THEN EXIT DO
-        topTilt! = topTilt! - SWLOOKSTEP
-    LOOP
-    bottomTilt! = SWLOOKDOWN
-    DO WHILE bottomTilt! < 0
-        status% = SwTargetFor%(az!, el!, Setting.ScanRadius, target)
-        IF status% = ROBOK THEN status% = SwTilted%(bottomTilt!, target)
-        IF status% = ROBOK THEN EXIT DO
-        bottomTilt! = bottomTilt! + SWLOOKSTEP
-    LOOP
+    topTilt! = SwTiltLimit!(az!, el!, SWLOOKUP)
+    bottomTilt! = SwTiltLimit!(az!, el!, SWLOOKDOWN)
     SwLook% = ROBOK
-    IF topTilt! <= 0 OR bottomTilt! >= 0 THEN EXIT FUNCTION
+    IF topTilt! = 0 OR bottomTilt! = 0 THEN EXIT FUNCTION
     SwShow "first light: look up and down"
     ' Looking up first, where the hand is: light that only grows all the
     ' way up lies higher than the look can see, and the elevation sweep
@@ -3063,6 +3052,22 @@ FUNCTION SwTilted% (tilt!, target AS StepRecord)
         EXIT FUNCTION
     END IF
     SwTilted% = ROBOK
+END FUNCTION
+
+' The tilt nearest tilt! (trying SWLOOKSTEP degrees nearer 0 each time)
+' that the wrist can give the hand at (az!, el!) on the SCANRADIUS shell;
+' 0 when it can tilt no way towards tilt!.
+FUNCTION SwTiltLimit! (az!, el!, tilt!)
+    DIM target AS StepRecord, status%, t!
+    t! = tilt!
+    DO WHILE ABS(t!) >= SWLOOKSTEP
+        status% = SwTargetFor%(az!, el!, Setting.ScanRadius, target)
+        IF status% = ROBOK THEN status% = SwTilted%(t!, target)
+        IF status% = ROBOK THEN EXIT DO
+        t! = t! - SWLOOKSTEP * SGN(t!)
+    LOOP
+    IF ABS(t!) < SWLOOKSTEP THEN t! = 0
+    SwTiltLimit! = t!
 END FUNCTION
 '==== LIB/MAIN.BAS: SUBs and FUNCTIONs ====
 
