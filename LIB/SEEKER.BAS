@@ -23,6 +23,7 @@ DECLARE FUNCTION SkPeakIndex! (values!(), first%, last%, halfWidth%)
 DECLARE FUNCTION SkPeakPassed% (top!, floorBefore!, latest!, minRise!, dropShare!)
 DECLARE FUNCTION SkProminentPeak% (values!(), first%, last%, prominence!)
 DECLARE FUNCTION SkReadingFraction! (k%, n%, blockSec!, leadSec!, tailSec!)
+DECLARE SUB SkRemoveSteps (values!(), first%, last%, minJump!, steps%)
 DECLARE FUNCTION SkSightElevation! (across!, up!, pitch!, reach!)
 DECLARE FUNCTION SkSmoothed! (values!(), first%, last%, k%, halfWidth%)
 
@@ -204,6 +205,55 @@ FUNCTION SkReadingFraction! (k%, n%, blockSec!, leadSec!, tailSec!)
     END IF
     SkReadingFraction! = SkClamp!(((k% - .5) * blockSec! - leadSec!) / moving!, 0, 1)
 END FUNCTION
+
+' Takes the steps of room light out of readings first% to last%, so that
+' a lamp switched on during a sweep does not stand out as a peak.  A step
+' is a change of more than minJump! across SKSTEPSPAN readings, with the
+' readings on either side of it flat: the change over the 2 * SKSTEPSPAN
+' readings before it and over the 2 * SKSTEPSPAN after it is at most a
+' quarter of it.  The cell follows more light within a few readings, so a
+' lamp switched on makes one; the LEDs' bump rises and falls over many
+' readings (each flank slopes on both sides of any short stretch of it),
+' and less light fades out as slowly as the cell forgets it, so neither
+' does.  Of the positions along a step, the one with the largest change
+' is taken: the readings within it are set to the level before it and
+' every later reading is lowered by it.  steps% counts the steps.
+SUB SkRemoveSteps (values!(), first%, last%, minJump!, steps%)
+    DIM k%, best%, j%, jump!, bestJump!
+    steps% = 0
+    k% = first% + 3 * SKSTEPSPAN
+    DO WHILE k% + 2 * SKSTEPSPAN <= last%
+        IF ABS(values!(k%) - values!(k% - SKSTEPSPAN)) > minJump! THEN
+            ' The positions with a large change run together; of those
+            ' with flat readings either side, the largest change spans
+            ' the whole step.
+            best% = 0
+            bestJump! = 0
+            DO WHILE k% + 2 * SKSTEPSPAN <= last%
+                jump! = values!(k%) - values!(k% - SKSTEPSPAN)
+                IF ABS(jump!) <= minJump! THEN EXIT DO
+                IF ABS(jump!) > ABS(bestJump!) THEN
+                    IF ABS(values!(k% - SKSTEPSPAN) - values!(k% - 3 * SKSTEPSPAN)) <= ABS(jump!) / 4 AND ABS(values!(k% + 2 * SKSTEPSPAN) - values!(k%)) <= ABS(jump!) / 4 THEN
+                        best% = k%
+                        bestJump! = jump!
+                    END IF
+                END IF
+                k% = k% + 1
+            LOOP
+            IF best% > 0 THEN
+                FOR j% = best% - SKSTEPSPAN + 1 TO best% - 1
+                    values!(j%) = values!(best% - SKSTEPSPAN)
+                NEXT j%
+                FOR j% = best% TO last%
+                    values!(j%) = values!(j%) - bestJump!
+                NEXT j%
+                steps% = steps% + 1
+                k% = best% + 2 * SKSTEPSPAN
+            END IF
+        END IF
+        k% = k% + 1
+    LOOP
+END SUB
 
 ' Where a line of sight leaves the shell of radius reach! about the
 ' shoulder: its elevation there, in degrees.  The line starts across!

@@ -302,7 +302,7 @@ END FUNCTION
 ' above the highest point searched to the lowest the fingertip may go
 ' there.  found% is false when neither saw the light rise by MINSIGNAL.
 FUNCTION SwFirstLight% (row%, found%, az!, el!)
-    DIM status%, lowest!, rowEl!, fromAz!, toAz!, radius!, highEl!, lowEl!, looked%, floorEl!
+    DIM status%, lowest!, rowEl!, fromAz!, toAz!, radius!, highEl!, lowEl!, looked%, floorEl!, steps%
     found% = 0
     lowest! = SkLowestElevation!(Setting.Reach, Setting.MinHeight, KINSHOULDERHEIGHT)
     SELECT CASE row%
@@ -346,6 +346,9 @@ FUNCTION SwFirstLight% (row%, found%, az!, el!)
             EXIT FUNCTION
         END IF
     END IF
+    ' A lamp switched on during the row lifts every later reading: a step,
+    ' whose top would otherwise stand out as much as the LEDs.
+    SkRemoveSteps SwReading(), 1, Sweep.Count, Setting.MinSignal, steps%
     ' A point far above or below the row shows only as a faint rise; the
     ' elevation sweep through it (which must then see MINSIGNAL) is
     ' cheaper than another row.

@@ -13,6 +13,7 @@ DECLARE SUB TestPeakIndex ()
 DECLARE SUB TestPeakPassed ()
 DECLARE SUB TestProminentPeak ()
 DECLARE SUB TestReadingFraction ()
+DECLARE SUB TestRemoveSteps ()
 DECLARE SUB TestSight ()
 DECLARE SUB TestSmoothed ()
 
@@ -25,6 +26,7 @@ TestPeakIndex
 TestPeakPassed
 TestProminentPeak
 TestDetrendedPeak
+TestRemoveSteps
 TestReadingFraction
 TestSight
 TestSummary
@@ -99,6 +101,54 @@ SUB TestProminentPeak
     k% = SkProminentPeak%(v!(), 1, SAMPLES, p!)
     Check (k% = 1), "nothing stands out of a steady rise: got" + STR$(k%)
     CheckNear CDBL(p!), 0#, .001#, "no prominence in a steady rise"
+END SUB
+
+' A lamp switched on is a step: taken out, every later reading is lowered
+' by the change across SKSTEPSPAN (12) readings.  The LEDs' bump, even a
+' narrow one, rises and falls again and is left as it was.
+SUB TestRemoveSteps
+    DIM v!(1 TO LONGSAMPLES), k%, steps%, p!
+    ' Room light drifting down half a count a reading, a lamp adding 100
+    ' from reading 60 on.  The change across 12 readings is first whole
+    ' at reading 60: 100 - 6 = 94, taken off readings 60 to 120; readings
+    ' 49 to 59 take reading 48's value, 1000 - 24.
+    FOR k% = 1 TO LONGSAMPLES
+        v!(k%) = 1000 - .5 * k%
+        IF k% >= 60 THEN v!(k%) = v!(k%) + 100
+    NEXT k%
+    SkRemoveSteps v!(), 1, LONGSAMPLES, 40, steps%
+    Check (steps% = 1), "one step on a slope: got" + STR$(steps%)
+    CheckNear CDBL(v!(LONGSAMPLES)), 946#, .001#, "the last reading lowered by the step"
+    CheckNear CDBL(v!(55)), 976#, .001#, "a reading within the step set to the level before it"
+    CheckNear CDBL(v!(40)), 980#, .001#, "a reading before the step kept"
+
+    ' A broad bump of 600 (the LEDs seen in passing) and a narrow one.
+    FOR k% = 1 TO LONGSAMPLES
+        v!(k%) = 1000 + 600 * EXP(-((k% - 60) / 20) ^ 2)
+    NEXT k%
+    SkRemoveSteps v!(), 1, LONGSAMPLES, 40, steps%
+    Check (steps% = 0), "a broad bump is no step: got" + STR$(steps%)
+    CheckNear CDBL(v!(60)), 1600#, .001#, "the broad bump kept"
+    FOR k% = 1 TO LONGSAMPLES
+        v!(k%) = 1000 + 600 * EXP(-((k% - 60) / 5) ^ 2)
+    NEXT k%
+    SkRemoveSteps v!(), 1, LONGSAMPLES, 40, steps%
+    Check (steps% = 0), "a narrow bump that falls back is no step: got" + STR$(steps%)
+
+    ' A faint bump of 30 at reading 20, then a lamp at 50 and light
+    ' drifting down.  The lamp's top stands out by 35 (100 above the
+    ' readings before, 35 above the last), more than the bump's 30; with
+    ' the step taken out the bump is the peak again.
+    FOR k% = 1 TO LONGSAMPLES
+        v!(k%) = 1000 + 30 * EXP(-((k% - 20) / 6) ^ 2)
+        IF k% >= 50 THEN v!(k%) = 1100 - .5 * (k% - 50)
+    NEXT k%
+    k% = SkProminentPeak%(v!(), 1, LONGSAMPLES, p!)
+    Check (k% = 50), "the lamp's top is the peak before: got" + STR$(k%)
+    SkRemoveSteps v!(), 1, LONGSAMPLES, 40, steps%
+    k% = SkProminentPeak%(v!(), 1, LONGSAMPLES, p!)
+    Check (steps% = 1 AND k% = 20), "the bump is the peak after: got" + STR$(k%)
+    CheckNear CDBL(p!), 30#, .01#, "the bump's prominence"
 END SUB
 
 ' Ten blocks of 0.1 s: the arm starts 0.2 s after the first block starts

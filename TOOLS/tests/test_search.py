@@ -158,3 +158,18 @@ def test_no_look_in_a_bright_room(program):
     assert run.verdict.success, run.verdict.text()
     assert "look up and down" not in run.transcript
     assert _largest_downward_tilt(run) < 5.0
+
+
+def test_a_lamp_switched_on_during_the_first_row_is_not_taken_for_the_leds(program):
+    """On the worn bench a desk lamp comes on 15 s into the run, as the
+    first row passes azimuth -18; the point, at azimuth -61 and elevation 1,
+    shows in that row only as a bump of some 25 counts.  The lamp's step,
+    with the room light drifting down after it, stood out more than that,
+    and the search spent all three rows elsewhere and gave up.  With the
+    step taken out of the row (SEEKER.SkRemoveSteps) the bump is the peak
+    and the first row's elevation sweep finds the point."""
+    run = operator_search(load_profile("worn").with_overrides({
+        "seeds": {"master": 23},
+        "target": {"placement": "explicit", "point": [8.4273, -15.3338, 8.0025]}}), program=program)
+    assert run.verdict.success, run.verdict.text()
+    assert "to row 2" not in run.transcript
