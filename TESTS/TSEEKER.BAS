@@ -6,7 +6,8 @@
 '==== LIB/SEEKER.BAS: heading and DECLAREs ====
 ' SEEKER.BAS - the arithmetic of the search: where along a sweep each
 ' reading was taken, where a sweep's peak lies, whether a sweep has gone
-' past its peak, and the part of the reach shell the point can be on.
+' past its peak, which steps in its readings are room light, and the part
+' of the reach shell the point can be on.
 '
 ' Uses: none
 '
@@ -68,9 +69,10 @@ DECLARE SUB TestSmoothed ()
 '==== LIB/SEEKER.BAS: module-level code ====
 
 CONST SKPI = 3.141592653589793#
-' Readings apart that SkDetrendedPeak% compares when looking for a step:
-' a lamp switched on lifts the cell within about this many (its rise time,
-' 30 ms or more, is a few readings), drift and the LEDs' broad bump do not.
+' Readings apart that SkDetrendedPeak% and SkRemoveSteps compare when
+' looking for a step: a lamp switched on lifts the cell within about this
+' many (its rise time, 15-40 ms, is a few readings of 7 ms or more); drift
+' and the LEDs' broad bump do not.
 CONST SKSTEPSPAN = 12
 '==== LIB/TESTKIT.BAS: module-level code ====
 
