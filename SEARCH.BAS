@@ -1371,11 +1371,12 @@ END FUNCTION
 ' readings before it and over the 2 * SKSTEPSPAN after it is at most a
 ' quarter of it.  The cell follows more light within a few readings, so a
 ' lamp switched on makes one; the LEDs' bump rises and falls over many
-' readings (each flank slopes on both sides of any short stretch of it),
-' and less light fades out as slowly as the cell forgets it, so neither
-' does.  Of the positions along a step, the one with the largest change
-' is taken: the readings within it are set to the level before it and
-' every later reading is lowered by it.  steps% counts the steps.
+' readings (any short stretch of a flank has the slope going on before
+' it or after it), and less light fades out as slowly as the cell
+' forgets it, so neither does.  Of the positions along a step, the one
+' with the largest change is taken: the readings within it are set to
+' the level before it and every later reading is lowered by it.  steps%
+' counts the steps.
 SUB SkRemoveSteps (values!(), first%, last%, minJump!, steps%)
     DIM k%, best%, j%, jump!, bestJump!
     steps% = 0
