@@ -238,6 +238,8 @@ DECLARE SUB RobLimitRate (rate!, moving%, noLoadRadPerSec!, fullLoadRadPerSec!, 
 '   LOADOZ      ounces carried in the hand (slows the motors) (0)
 '   GAIN        converter gain 1, 2, 4 or 8                  (1)
 '   LEDS        port C pattern lit while searching, 16-240   (240: all four)
+'   AZLEDS      pattern of the last azimuth sweep            (160: LEDs 1, 3)
+'   ELLEDS      pattern of the last elevation sweep          (80: LEDs 2, 4)
 '   REACH       radius of the shell the point is on, in      (17.5)
 '   MINHEIGHT   the point is at least this high, in          (1)
 '   AZLIMIT     the point's azimuth is within +-, degrees    (80)
@@ -292,18 +294,21 @@ DECLARE SUB CfgDefaults ()
 ' elevation sweep), over the look's range or else over all elevations;
 ' each sweep ends early once the light has peaked and fallen.  2, climb:
 ' on the first climb shell an azimuth sweep, on the second one an azimuth
-' and an elevation sweep, each centred on the last estimate; the peak must
-' lie inside the sweep (otherwise the sweep is moved and repeated), and the
-' first shell must see light at all, or first light was fooled and goes
-' on with its next row (lower, then higher).  3, the approach to the point
-' on the reach shell.
+' and an elevation sweep, each lit by a pair of LEDs that uneven LEDs
+' cannot pull off the point (SwFineSweep%); each sweep is centred on the
+' last estimate, and its peak must lie inside it (otherwise the sweep is
+' moved and repeated), and the first shell must see light at all, or
+' first light was fooled and goes on with its next row (lower, then
+' higher).  3, the approach to the point on the reach shell.
 
 DECLARE FUNCTION SwApproach% (az!, el!)
 DECLARE FUNCTION SwBlock% (value!)
 DECLARE FUNCTION SwCentred% (alongAzimuth%, az!, el!, radius!, halfWidth!, sp%)
 DECLARE FUNCTION SwClimb% (az!, el!, confirmed%)
+DECLARE FUNCTION SwFineSweep% (alongAzimuth%, pattern%, az!, el!)
 DECLARE FUNCTION SwFirstLight% (row%, found%, az!, el!)
 DECLARE FUNCTION SwGoTo% (az!, el!, radius!)
+DECLARE FUNCTION SwLight% (pattern%)
 DECLARE FUNCTION SwLine% (fromAz!, fromEl!, toAz!, toEl!, radius!, sp%, az!, el!)
 DECLARE FUNCTION SwLook% (peakAz!, el!, highEl!, lowEl!, looked%)
 DECLARE FUNCTION SwMessage$ ()
@@ -661,6 +666,11 @@ DIM SHARED RobotMessageText AS STRING
 CONST SETDEFLOADOZ = 0
 CONST SETDEFGAIN = 1
 CONST SETDEFLEDS = 240
+' The last sweeps near the point light a pair of LEDs on a line through
+' the point across the sweep (SwFineSweep% in SWEEP.BAS): for a diamond
+' with LED 1 on top, LEDs 1 and 3 for azimuth, LEDs 2 and 4 for elevation.
+CONST SETDEFAZLEDS = 160
+CONST SETDEFELLEDS = 80
 CONST SETDEFREACH = 17.5
 CONST SETDEFMINHEIGHT = 1
 CONST SETDEFAZLIMIT = 80
@@ -681,6 +691,8 @@ TYPE SettingsRecord
     LoadOz AS SINGLE
     Gain AS INTEGER
     Leds AS INTEGER
+    AzLeds AS INTEGER
+    ElLeds AS INTEGER
     Reach AS SINGLE
     MinHeight AS SINGLE
     AzLimit AS SINGLE
@@ -746,7 +758,6 @@ CONST SWEDGE = 3
 ' The climb: how far inside the reach shell its two shells are (in), the
 ' half-widths of their sweeps (degrees), and how often a sweep may be
 ' moved to bring its peak inside.
-CONST SWCLIMBPASSES = 2
 CONST SWCLIMBDEPTH1 = 4.5
 CONST SWCLIMBWIDTH1 = 12
 CONST SWCLIMBDEPTH2 = 1
@@ -2402,12 +2413,16 @@ FUNCTION CfgApply% (nameText$, value!, lineNo%)
             ELSE
                 Setting.Gain = value!
             END IF
-        CASE "LEDS"
+        CASE "LEDS", "AZLEDS", "ELLEDS"
             IF value! < 16 OR value! > 240 OR (value! AND 15) <> 0 THEN
-                CfgMessageText = "SEARCH.CFG line" + STR$(lineNo%) + ": LEDS is a port C pattern from 16 to 240 (LED 1 = 128, LED 2 = 64, LED 3 = 32, LED 4 = 16)"
+                CfgMessageText = "SEARCH.CFG line" + STR$(lineNo%) + ": " + nameText$ + " is a port C pattern from 16 to 240 (LED 1 = 128, LED 2 = 64, LED 3 = 32, LED 4 = 16)"
                 CfgApply% = CFGBAD
-            ELSE
+            ELSEIF nameText$ = "LEDS" THEN
                 Setting.Leds = value!
+            ELSEIF nameText$ = "AZLEDS" THEN
+                Setting.AzLeds = value!
+            ELSE
+                Setting.ElLeds = value!
             END IF
         CASE "REACH"
             IF value! < 12 OR value! > 17.8 THEN CfgApply% = CfgRangeError%(nameText$, 12, 17.8, lineNo%) ELSE Setting.Reach = value!
@@ -2432,7 +2447,8 @@ FUNCTION CfgApply% (nameText$, value!, lineNo%)
         CASE "TRAINSPEED"
             IF value! < 100 OR value! > 245 THEN CfgApply% = CfgRangeError%(nameText$, 100, 245, lineNo%) ELSE Setting.TrainSpeed = value!
         CASE ELSE
-            CfgMessageText = "SEARCH.CFG line" + STR$(lineNo%) + ": unknown setting " + nameText$ + " (known: COMPORT LOADOZ GAIN LEDS REACH MINHEIGHT AZLIMIT ELMAX SCANRADIUS SCANELEV MINSIGNAL CELLLAG FLICKERHZ FINESPEED TRAINSPEED)"
+            CfgMessageText = "SEARCH.CFG line" + STR$(lineNo%) + ": unknown setting " + nameText$
+            CfgMessageText = CfgMessageText + " (known: COMPORT LOADOZ GAIN LEDS AZLEDS ELLEDS REACH MINHEIGHT AZLIMIT ELMAX SCANRADIUS SCANELEV MINSIGNAL CELLLAG FLICKERHZ FINESPEED TRAINSPEED)"
             CfgApply% = CFGBAD
     END SELECT
 END FUNCTION
@@ -2443,6 +2459,8 @@ SUB CfgDefaults
     Setting.LoadOz = SETDEFLOADOZ
     Setting.Gain = SETDEFGAIN
     Setting.Leds = SETDEFLEDS
+    Setting.AzLeds = SETDEFAZLEDS
+    Setting.ElLeds = SETDEFELLEDS
     Setting.Reach = SETDEFREACH
     Setting.MinHeight = SETDEFMINHEIGHT
     Setting.AzLimit = SETDEFAZLIMIT
@@ -2549,46 +2567,26 @@ FUNCTION SwBlock% (value!)
 END FUNCTION
 
 ' Phase 2: from the first-light estimate (az!, el!), an azimuth sweep on
-' each of the climb's shells and an elevation sweep on the second (first
-' light swept the first shell's elevation), each centred on the last
+' the first climb shell (first light swept its elevation), then an
+' azimuth and an elevation sweep on the second, each centred on the last
 ' estimate.  Leaves the refined estimate in az!, el!.  confirmed% is false
 ' when the first shell's sweep saw no light: first light was fooled (by
-' drifting room light, say) and must go on.
+' drifting room light, say) and must go on.  Near the point the cell is
+' near its top and the peak shows as a small rise in counts, so only the
+' first shell is asked to confirm.
 FUNCTION SwClimb% (az!, el!, confirmed%)
-    DIM pass%, radius!, halfWidth!, sp%, status%
+    DIM status%
     confirmed% = 0
-    FOR pass% = 1 TO SWCLIMBPASSES
-        IF pass% = 1 THEN
-            radius! = Setting.Reach - SWCLIMBDEPTH1
-            halfWidth! = SWCLIMBWIDTH1
-            sp% = ROBAUTOSPEED
-        ELSE
-            radius! = Setting.Reach - SWCLIMBDEPTH2
-            halfWidth! = SWCLIMBWIDTH2
-            sp% = Setting.FineSpeed
-        END IF
-        SwShow "climb" + STR$(pass%) + " of" + STR$(SWCLIMBPASSES)
-        status% = SwCentred%(-1, az!, el!, radius!, halfWidth!, sp%)
-        IF status% <> ROBOK THEN
-            SwClimb% = status%
-            EXIT FUNCTION
-        END IF
-        ' Near the point the cell is near its top and the peak shows as a
-        ' small rise in counts: only the first shell is asked to confirm.
-        IF pass% = 1 AND NOT SwStandsOut% THEN
-            SwClimb% = ROBOK
-            EXIT FUNCTION
-        END IF
-        IF pass% > 1 THEN
-            status% = SwCentred%(0, az!, el!, radius!, halfWidth!, sp%)
-            IF status% <> ROBOK THEN
-                SwClimb% = status%
-                EXIT FUNCTION
-            END IF
-        END IF
-    NEXT pass%
-    confirmed% = -1
-    SwClimb% = ROBOK
+    SwShow "climb 1 of 2"
+    status% = SwCentred%(-1, az!, el!, Setting.Reach - SWCLIMBDEPTH1, SWCLIMBWIDTH1, ROBAUTOSPEED)
+    IF status% = ROBOK AND SwStandsOut% THEN
+        confirmed% = -1
+        SwShow "climb 2 of 2"
+        status% = SwFineSweep%(-1, Setting.AzLeds, az!, el!)
+        IF status% = ROBOK THEN status% = SwFineSweep%(0, Setting.ElLeds, az!, el!)
+        IF status% = ROBOK THEN status% = SwLight%(Setting.Leds)
+    END IF
+    SwClimb% = status%
 END FUNCTION
 
 ' One climb sweep of +-halfWidth! degrees centred on (az!, el!) on the shell
@@ -2617,6 +2615,32 @@ FUNCTION SwCentred% (alongAzimuth%, az!, el!, radius!, halfWidth!, sp%)
         tries% = tries% + 1
     LOOP UNTIL SwTopInside% OR tries% > SWRECENTRES
     SwCentred% = ROBOK
+END FUNCTION
+
+' One sweep of the second climb shell, along azimuth upwards when
+' alongAzimuth%, else along elevation downwards, with only the LEDs of
+' pattern% lit: a pair on a line through the point across the sweep (for
+' the azimuth sweep the LEDs above and below the point, for the elevation
+' sweep those beside it).  Each of the two is off the point's line only
+' along that line, so their light peaks on it across the sweep however
+' unequal they are; all four would pull the peak towards the brightest,
+' or away from one that has died (0.13 in at the point on the bench).  A
+' pair that shows no light (both dead, or an array laid out otherwise)
+' gets the sweep again with all the search's LEDs.
+FUNCTION SwFineSweep% (alongAzimuth%, pattern%, az!, el!)
+    DIM status%, radius!, startAz!, startEl!
+    radius! = Setting.Reach - SWCLIMBDEPTH2
+    startAz! = az!
+    startEl! = el!
+    status% = SwLight%(pattern%)
+    IF status% = ROBOK THEN status% = SwCentred%(alongAzimuth%, az!, el!, radius!, SWCLIMBWIDTH2, Setting.FineSpeed)
+    IF status% = ROBOK AND pattern% <> Setting.Leds AND NOT SwStandsOut% THEN
+        az! = startAz!
+        el! = startEl!
+        status% = SwLight%(Setting.Leds)
+        IF status% = ROBOK THEN status% = SwCentred%(alongAzimuth%, az!, el!, radius!, SWCLIMBWIDTH2, Setting.FineSpeed)
+    END IF
+    SwFineSweep% = status%
 END FUNCTION
 
 ' Phase 1, for row row% (1 to SWROWS): an azimuth sweep at that row's
@@ -2784,6 +2808,17 @@ END FUNCTION
 ' from either end, so that the peak cannot lie beyond the sweep.
 FUNCTION SwTopInside% ()
     SwTopInside% = Sweep.TopAt > SWEDGE AND Sweep.TopAt <= Sweep.Count - SWEDGE
+END FUNCTION
+
+' Lights the LEDs of port C pattern pattern%; SWSENSORFAIL (with the
+' card's message) if the card does not take it.
+FUNCTION SwLight% (pattern%)
+    IF AdcSetLeds%(pattern%) = ADCOK THEN
+        SwLight% = ROBOK
+    ELSE
+        SwMessageText = AdcMessage$
+        SwLight% = SWSENSORFAIL
+    END IF
 END FUNCTION
 
 ' One climb sweep: to the start pose, then a single sampled segment to the
@@ -3213,9 +3248,9 @@ FUNCTION RunSearch% (started!)
     lowest! = SkLowestElevation!(Setting.Reach, Setting.MinHeight, KINSHOULDERHEIGHT)
     MapDraw -Setting.AzLimit, Setting.AzLimit, lowest!, Setting.ElMax
     SwInit started!, Sensor.PerBlock, Sensor.BlockSec, Sensor.Dark
-    status% = AdcSetLeds%(Setting.Leds)
-    IF status% <> ADCOK THEN
-        RunSearch% = SWSENSORFAIL
+    status% = SwLight%(Setting.Leds)
+    IF status% <> ROBOK THEN
+        RunSearch% = status%
         EXIT FUNCTION
     END IF
     ' First light row by row, until the climb confirms what a row saw.

@@ -200,9 +200,9 @@ FUNCTION RunSearch% (started!)
     lowest! = SkLowestElevation!(Setting.Reach, Setting.MinHeight, KINSHOULDERHEIGHT)
     MapDraw -Setting.AzLimit, Setting.AzLimit, lowest!, Setting.ElMax
     SwInit started!, Sensor.PerBlock, Sensor.BlockSec, Sensor.Dark
-    status% = AdcSetLeds%(Setting.Leds)
-    IF status% <> ADCOK THEN
-        RunSearch% = SWSENSORFAIL
+    status% = SwLight%(Setting.Leds)
+    IF status% <> ROBOK THEN
+        RunSearch% = status%
         EXIT FUNCTION
     END IF
     ' First light row by row, until the climb confirms what a row saw.

@@ -13,6 +13,8 @@
 '   LOADOZ      ounces carried in the hand (slows the motors) (0)
 '   GAIN        converter gain 1, 2, 4 or 8                  (1)
 '   LEDS        port C pattern lit while searching, 16-240   (240: all four)
+'   AZLEDS      pattern of the last azimuth sweep            (160: LEDs 1, 3)
+'   ELLEDS      pattern of the last elevation sweep          (80: LEDs 2, 4)
 '   REACH       radius of the shell the point is on, in      (17.5)
 '   MINHEIGHT   the point is at least this high, in          (1)
 '   AZLIMIT     the point's azimuth is within +-, degrees    (80)
@@ -34,6 +36,11 @@ DECLARE SUB CfgDefaults ()
 CONST SETDEFLOADOZ = 0
 CONST SETDEFGAIN = 1
 CONST SETDEFLEDS = 240
+' The last sweeps near the point light a pair of LEDs on a line through
+' the point across the sweep (SwFineSweep% in SWEEP.BAS): for a diamond
+' with LED 1 on top, LEDs 1 and 3 for azimuth, LEDs 2 and 4 for elevation.
+CONST SETDEFAZLEDS = 160
+CONST SETDEFELLEDS = 80
 CONST SETDEFREACH = 17.5
 CONST SETDEFMINHEIGHT = 1
 CONST SETDEFAZLIMIT = 80
@@ -54,6 +61,8 @@ TYPE SettingsRecord
     LoadOz AS SINGLE
     Gain AS INTEGER
     Leds AS INTEGER
+    AzLeds AS INTEGER
+    ElLeds AS INTEGER
     Reach AS SINGLE
     MinHeight AS SINGLE
     AzLimit AS SINGLE
@@ -84,12 +93,16 @@ FUNCTION CfgApply% (nameText$, value!, lineNo%)
             ELSE
                 Setting.Gain = value!
             END IF
-        CASE "LEDS"
+        CASE "LEDS", "AZLEDS", "ELLEDS"
             IF value! < 16 OR value! > 240 OR (value! AND 15) <> 0 THEN
-                CfgMessageText = "SEARCH.CFG line" + STR$(lineNo%) + ": LEDS is a port C pattern from 16 to 240 (LED 1 = 128, LED 2 = 64, LED 3 = 32, LED 4 = 16)"
+                CfgMessageText = "SEARCH.CFG line" + STR$(lineNo%) + ": " + nameText$ + " is a port C pattern from 16 to 240 (LED 1 = 128, LED 2 = 64, LED 3 = 32, LED 4 = 16)"
                 CfgApply% = CFGBAD
-            ELSE
+            ELSEIF nameText$ = "LEDS" THEN
                 Setting.Leds = value!
+            ELSEIF nameText$ = "AZLEDS" THEN
+                Setting.AzLeds = value!
+            ELSE
+                Setting.ElLeds = value!
             END IF
         CASE "REACH"
             IF value! < 12 OR value! > 17.8 THEN CfgApply% = CfgRangeError%(nameText$, 12, 17.8, lineNo%) ELSE Setting.Reach = value!
@@ -114,7 +127,8 @@ FUNCTION CfgApply% (nameText$, value!, lineNo%)
         CASE "TRAINSPEED"
             IF value! < 100 OR value! > 245 THEN CfgApply% = CfgRangeError%(nameText$, 100, 245, lineNo%) ELSE Setting.TrainSpeed = value!
         CASE ELSE
-            CfgMessageText = "SEARCH.CFG line" + STR$(lineNo%) + ": unknown setting " + nameText$ + " (known: COMPORT LOADOZ GAIN LEDS REACH MINHEIGHT AZLIMIT ELMAX SCANRADIUS SCANELEV MINSIGNAL CELLLAG FLICKERHZ FINESPEED TRAINSPEED)"
+            CfgMessageText = "SEARCH.CFG line" + STR$(lineNo%) + ": unknown setting " + nameText$
+            CfgMessageText = CfgMessageText + " (known: COMPORT LOADOZ GAIN LEDS AZLEDS ELLEDS REACH MINHEIGHT AZLIMIT ELMAX SCANRADIUS SCANELEV MINSIGNAL CELLLAG FLICKERHZ FINESPEED TRAINSPEED)"
             CfgApply% = CFGBAD
     END SELECT
 END FUNCTION
@@ -125,6 +139,8 @@ SUB CfgDefaults
     Setting.LoadOz = SETDEFLOADOZ
     Setting.Gain = SETDEFGAIN
     Setting.Leds = SETDEFLEDS
+    Setting.AzLeds = SETDEFAZLEDS
+    Setting.ElLeds = SETDEFELLEDS
     Setting.Reach = SETDEFREACH
     Setting.MinHeight = SETDEFMINHEIGHT
     Setting.AzLimit = SETDEFAZLIMIT

@@ -34,18 +34,21 @@
 ' elevation sweep), over the look's range or else over all elevations;
 ' each sweep ends early once the light has peaked and fallen.  2, climb:
 ' on the first climb shell an azimuth sweep, on the second one an azimuth
-' and an elevation sweep, each centred on the last estimate; the peak must
-' lie inside the sweep (otherwise the sweep is moved and repeated), and the
-' first shell must see light at all, or first light was fooled and goes
-' on with its next row (lower, then higher).  3, the approach to the point
-' on the reach shell.
+' and an elevation sweep, each lit by a pair of LEDs that uneven LEDs
+' cannot pull off the point (SwFineSweep%); each sweep is centred on the
+' last estimate, and its peak must lie inside it (otherwise the sweep is
+' moved and repeated), and the first shell must see light at all, or
+' first light was fooled and goes on with its next row (lower, then
+' higher).  3, the approach to the point on the reach shell.
 
 DECLARE FUNCTION SwApproach% (az!, el!)
 DECLARE FUNCTION SwBlock% (value!)
 DECLARE FUNCTION SwCentred% (alongAzimuth%, az!, el!, radius!, halfWidth!, sp%)
 DECLARE FUNCTION SwClimb% (az!, el!, confirmed%)
+DECLARE FUNCTION SwFineSweep% (alongAzimuth%, pattern%, az!, el!)
 DECLARE FUNCTION SwFirstLight% (row%, found%, az!, el!)
 DECLARE FUNCTION SwGoTo% (az!, el!, radius!)
+DECLARE FUNCTION SwLight% (pattern%)
 DECLARE FUNCTION SwLine% (fromAz!, fromEl!, toAz!, toEl!, radius!, sp%, az!, el!)
 DECLARE FUNCTION SwLook% (peakAz!, el!, highEl!, lowEl!, looked%)
 DECLARE FUNCTION SwMessage$ ()
@@ -111,7 +114,6 @@ CONST SWEDGE = 3
 ' The climb: how far inside the reach shell its two shells are (in), the
 ' half-widths of their sweeps (degrees), and how often a sweep may be
 ' moved to bring its peak inside.
-CONST SWCLIMBPASSES = 2
 CONST SWCLIMBDEPTH1 = 4.5
 CONST SWCLIMBWIDTH1 = 12
 CONST SWCLIMBDEPTH2 = 1
@@ -226,46 +228,26 @@ FUNCTION SwBlock% (value!)
 END FUNCTION
 
 ' Phase 2: from the first-light estimate (az!, el!), an azimuth sweep on
-' each of the climb's shells and an elevation sweep on the second (first
-' light swept the first shell's elevation), each centred on the last
+' the first climb shell (first light swept its elevation), then an
+' azimuth and an elevation sweep on the second, each centred on the last
 ' estimate.  Leaves the refined estimate in az!, el!.  confirmed% is false
 ' when the first shell's sweep saw no light: first light was fooled (by
-' drifting room light, say) and must go on.
+' drifting room light, say) and must go on.  Near the point the cell is
+' near its top and the peak shows as a small rise in counts, so only the
+' first shell is asked to confirm.
 FUNCTION SwClimb% (az!, el!, confirmed%)
-    DIM pass%, radius!, halfWidth!, sp%, status%
+    DIM status%
     confirmed% = 0
-    FOR pass% = 1 TO SWCLIMBPASSES
-        IF pass% = 1 THEN
-            radius! = Setting.Reach - SWCLIMBDEPTH1
-            halfWidth! = SWCLIMBWIDTH1
-            sp% = ROBAUTOSPEED
-        ELSE
-            radius! = Setting.Reach - SWCLIMBDEPTH2
-            halfWidth! = SWCLIMBWIDTH2
-            sp% = Setting.FineSpeed
-        END IF
-        SwShow "climb" + STR$(pass%) + " of" + STR$(SWCLIMBPASSES)
-        status% = SwCentred%(-1, az!, el!, radius!, halfWidth!, sp%)
-        IF status% <> ROBOK THEN
-            SwClimb% = status%
-            EXIT FUNCTION
-        END IF
-        ' Near the point the cell is near its top and the peak shows as a
-        ' small rise in counts: only the first shell is asked to confirm.
-        IF pass% = 1 AND NOT SwStandsOut% THEN
-            SwClimb% = ROBOK
-            EXIT FUNCTION
-        END IF
-        IF pass% > 1 THEN
-            status% = SwCentred%(0, az!, el!, radius!, halfWidth!, sp%)
-            IF status% <> ROBOK THEN
-                SwClimb% = status%
-                EXIT FUNCTION
-            END IF
-        END IF
-    NEXT pass%
-    confirmed% = -1
-    SwClimb% = ROBOK
+    SwShow "climb 1 of 2"
+    status% = SwCentred%(-1, az!, el!, Setting.Reach - SWCLIMBDEPTH1, SWCLIMBWIDTH1, ROBAUTOSPEED)
+    IF status% = ROBOK AND SwStandsOut% THEN
+        confirmed% = -1
+        SwShow "climb 2 of 2"
+        status% = SwFineSweep%(-1, Setting.AzLeds, az!, el!)
+        IF status% = ROBOK THEN status% = SwFineSweep%(0, Setting.ElLeds, az!, el!)
+        IF status% = ROBOK THEN status% = SwLight%(Setting.Leds)
+    END IF
+    SwClimb% = status%
 END FUNCTION
 
 ' One climb sweep of +-halfWidth! degrees centred on (az!, el!) on the shell
@@ -294,6 +276,32 @@ FUNCTION SwCentred% (alongAzimuth%, az!, el!, radius!, halfWidth!, sp%)
         tries% = tries% + 1
     LOOP UNTIL SwTopInside% OR tries% > SWRECENTRES
     SwCentred% = ROBOK
+END FUNCTION
+
+' One sweep of the second climb shell, along azimuth upwards when
+' alongAzimuth%, else along elevation downwards, with only the LEDs of
+' pattern% lit: a pair on a line through the point across the sweep (for
+' the azimuth sweep the LEDs above and below the point, for the elevation
+' sweep those beside it).  Each of the two is off the point's line only
+' along that line, so their light peaks on it across the sweep however
+' unequal they are; all four would pull the peak towards the brightest,
+' or away from one that has died (0.13 in at the point on the bench).  A
+' pair that shows no light (both dead, or an array laid out otherwise)
+' gets the sweep again with all the search's LEDs.
+FUNCTION SwFineSweep% (alongAzimuth%, pattern%, az!, el!)
+    DIM status%, radius!, startAz!, startEl!
+    radius! = Setting.Reach - SWCLIMBDEPTH2
+    startAz! = az!
+    startEl! = el!
+    status% = SwLight%(pattern%)
+    IF status% = ROBOK THEN status% = SwCentred%(alongAzimuth%, az!, el!, radius!, SWCLIMBWIDTH2, Setting.FineSpeed)
+    IF status% = ROBOK AND pattern% <> Setting.Leds AND NOT SwStandsOut% THEN
+        az! = startAz!
+        el! = startEl!
+        status% = SwLight%(Setting.Leds)
+        IF status% = ROBOK THEN status% = SwCentred%(alongAzimuth%, az!, el!, radius!, SWCLIMBWIDTH2, Setting.FineSpeed)
+    END IF
+    SwFineSweep% = status%
 END FUNCTION
 
 ' Phase 1, for row row% (1 to SWROWS): an azimuth sweep at that row's
@@ -461,6 +469,17 @@ END FUNCTION
 ' from either end, so that the peak cannot lie beyond the sweep.
 FUNCTION SwTopInside% ()
     SwTopInside% = Sweep.TopAt > SWEDGE AND Sweep.TopAt <= Sweep.Count - SWEDGE
+END FUNCTION
+
+' Lights the LEDs of port C pattern pattern%; SWSENSORFAIL (with the
+' card's message) if the card does not take it.
+FUNCTION SwLight% (pattern%)
+    IF AdcSetLeds%(pattern%) = ADCOK THEN
+        SwLight% = ROBOK
+    ELSE
+        SwMessageText = AdcMessage$
+        SwLight% = SWSENSORFAIL
+    END IF
 END FUNCTION
 
 ' One climb sweep: to the start pose, then a single sampled segment to the

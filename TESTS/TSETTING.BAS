@@ -19,6 +19,8 @@
 '   LOADOZ      ounces carried in the hand (slows the motors) (0)
 '   GAIN        converter gain 1, 2, 4 or 8                  (1)
 '   LEDS        port C pattern lit while searching, 16-240   (240: all four)
+'   AZLEDS      pattern of the last azimuth sweep            (160: LEDs 1, 3)
+'   ELLEDS      pattern of the last elevation sweep          (80: LEDs 2, 4)
 '   REACH       radius of the shell the point is on, in      (17.5)
 '   MINHEIGHT   the point is at least this high, in          (1)
 '   AZLIMIT     the point's azimuth is within +-, degrees    (80)
@@ -69,6 +71,11 @@ DECLARE SUB TestValues ()
 CONST SETDEFLOADOZ = 0
 CONST SETDEFGAIN = 1
 CONST SETDEFLEDS = 240
+' The last sweeps near the point light a pair of LEDs on a line through
+' the point across the sweep (SwFineSweep% in SWEEP.BAS): for a diamond
+' with LED 1 on top, LEDs 1 and 3 for azimuth, LEDs 2 and 4 for elevation.
+CONST SETDEFAZLEDS = 160
+CONST SETDEFELLEDS = 80
 CONST SETDEFREACH = 17.5
 CONST SETDEFMINHEIGHT = 1
 CONST SETDEFAZLIMIT = 80
@@ -89,6 +96,8 @@ TYPE SettingsRecord
     LoadOz AS SINGLE
     Gain AS INTEGER
     Leds AS INTEGER
+    AzLeds AS INTEGER
+    ElLeds AS INTEGER
     Reach AS SINGLE
     MinHeight AS SINGLE
     AzLimit AS SINGLE
@@ -133,12 +142,16 @@ FUNCTION CfgApply% (nameText$, value!, lineNo%)
             ELSE
                 Setting.Gain = value!
             END IF
-        CASE "LEDS"
+        CASE "LEDS", "AZLEDS", "ELLEDS"
             IF value! < 16 OR value! > 240 OR (value! AND 15) <> 0 THEN
-                CfgMessageText = "SEARCH.CFG line" + STR$(lineNo%) + ": LEDS is a port C pattern from 16 to 240 (LED 1 = 128, LED 2 = 64, LED 3 = 32, LED 4 = 16)"
+                CfgMessageText = "SEARCH.CFG line" + STR$(lineNo%) + ": " + nameText$ + " is a port C pattern from 16 to 240 (LED 1 = 128, LED 2 = 64, LED 3 = 32, LED 4 = 16)"
                 CfgApply% = CFGBAD
-            ELSE
+            ELSEIF nameText$ = "LEDS" THEN
                 Setting.Leds = value!
+            ELSEIF nameText$ = "AZLEDS" THEN
+                Setting.AzLeds = value!
+            ELSE
+                Setting.ElLeds = value!
             END IF
         CASE "REACH"
             IF value! < 12 OR value! > 17.8 THEN CfgApply% = CfgRangeError%(nameText$, 12, 17.8, lineNo%) ELSE Setting.Reach = value!
@@ -163,7 +176,8 @@ FUNCTION CfgApply% (nameText$, value!, lineNo%)
         CASE "TRAINSPEED"
             IF value! < 100 OR value! > 245 THEN CfgApply% = CfgRangeError%(nameText$, 100, 245, lineNo%) ELSE Setting.TrainSpeed = value!
         CASE ELSE
-            CfgMessageText = "SEARCH.CFG line" + STR$(lineNo%) + ": unknown setting " + nameText$ + " (known: COMPORT LOADOZ GAIN LEDS REACH MINHEIGHT AZLIMIT ELMAX SCANRADIUS SCANELEV MINSIGNAL CELLLAG FLICKERHZ FINESPEED TRAINSPEED)"
+            CfgMessageText = "SEARCH.CFG line" + STR$(lineNo%) + ": unknown setting " + nameText$
+            CfgMessageText = CfgMessageText + " (known: COMPORT LOADOZ GAIN LEDS AZLEDS ELLEDS REACH MINHEIGHT AZLIMIT ELMAX SCANRADIUS SCANELEV MINSIGNAL CELLLAG FLICKERHZ FINESPEED TRAINSPEED)"
             CfgApply% = CFGBAD
     END SELECT
 END FUNCTION
@@ -174,6 +188,8 @@ SUB CfgDefaults
     Setting.LoadOz = SETDEFLOADOZ
     Setting.Gain = SETDEFGAIN
     Setting.Leds = SETDEFLEDS
+    Setting.AzLeds = SETDEFAZLEDS
+    Setting.ElLeds = SETDEFELLEDS
     Setting.Reach = SETDEFREACH
     Setting.MinHeight = SETDEFMINHEIGHT
     Setting.AzLimit = SETDEFAZLIMIT
@@ -293,6 +309,8 @@ SUB TestDefaults
     Check (Setting.ComPort = "COM2"), "default port COM2 (the handout's)"
     CheckNear CDBL(Setting.Reach), 17.5#, 0#, "default reach 17.5 in (the handout's)"
     Check (Setting.Leds = 240), "all four LEDs lit by default"
+    Check (Setting.AzLeds = 128 + 32), "the last azimuth sweep lights LEDs 1 and 3 (above and below)"
+    Check (Setting.ElLeds = 64 + 16), "the last elevation sweep lights LEDs 2 and 4 (beside)"
     Check (ReadText%("") = CFGOK), "an empty file is fine"
     CheckNear CDBL(Setting.LoadOz), 0#, 0#, "and keeps the defaults"
 END SUB
@@ -304,6 +322,9 @@ SUB TestValues
     CheckNear CDBL(Setting.LoadOz), 8#, 0#, "LOADOZ taken"
     CheckNear CDBL(Setting.ScanRadius), 10.5#, 0#, "SCANRADIUS taken"
     CheckNear CDBL(Setting.MinSignal), 50#, 0#, "a number in E notation"
+    Check (ReadText%("AZLEDS = 240|ELLEDS = 48") = CFGOK), "both sweep patterns taken: " + CfgMessage$
+    Check (Setting.AzLeds = 240 AND Setting.ElLeds = 48), "as given"
+    Check (Setting.Leds = 240), "and LEDS is left alone"
     CheckNear CDBL(Setting.Reach), 17.5#, 0#, "a setting the file leaves out keeps its default"
 END SUB
 
@@ -316,6 +337,8 @@ SUB TestComplaints
     Check (ReadText%("|GAIN = 3") = CFGBAD), "a gain the card does not have is refused"
     Check (CfgMessage$ = "SEARCH.CFG line 2: GAIN must be 1, 2, 4 or 8"), "with the gains it has: " + CfgMessage$
     Check (ReadText%("LEDS = 100") = CFGBAD), "an LED pattern with low bits is refused"
+    Check (ReadText%("AZLEDS = 0") = CFGBAD), "a sweep with no LED lit is refused"
+    Check (LEFT$(CfgMessage$, 48) = "SEARCH.CFG line 1: AZLEDS is a port C pattern fr"), "under its own name: " + CfgMessage$
     Check (ReadText%("COMPORT = COM3") = CFGBAD), "only COM1 and COM2 are offered"
     Check (CfgMessage$ = "SEARCH.CFG line 1: COMPORT must be COM1 or COM2"), "and said so: " + CfgMessage$
     Check (ReadText%("LOADOZ = heavy") = CFGBAD), "a word where a number belongs is refused"

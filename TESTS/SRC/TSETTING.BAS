@@ -48,6 +48,8 @@ SUB TestDefaults
     Check (Setting.ComPort = "COM2"), "default port COM2 (the handout's)"
     CheckNear CDBL(Setting.Reach), 17.5#, 0#, "default reach 17.5 in (the handout's)"
     Check (Setting.Leds = 240), "all four LEDs lit by default"
+    Check (Setting.AzLeds = 128 + 32), "the last azimuth sweep lights LEDs 1 and 3 (above and below)"
+    Check (Setting.ElLeds = 64 + 16), "the last elevation sweep lights LEDs 2 and 4 (beside)"
     Check (ReadText%("") = CFGOK), "an empty file is fine"
     CheckNear CDBL(Setting.LoadOz), 0#, 0#, "and keeps the defaults"
 END SUB
@@ -59,6 +61,9 @@ SUB TestValues
     CheckNear CDBL(Setting.LoadOz), 8#, 0#, "LOADOZ taken"
     CheckNear CDBL(Setting.ScanRadius), 10.5#, 0#, "SCANRADIUS taken"
     CheckNear CDBL(Setting.MinSignal), 50#, 0#, "a number in E notation"
+    Check (ReadText%("AZLEDS = 240|ELLEDS = 48") = CFGOK), "both sweep patterns taken: " + CfgMessage$
+    Check (Setting.AzLeds = 240 AND Setting.ElLeds = 48), "as given"
+    Check (Setting.Leds = 240), "and LEDS is left alone"
     CheckNear CDBL(Setting.Reach), 17.5#, 0#, "a setting the file leaves out keeps its default"
 END SUB
 
@@ -71,6 +76,8 @@ SUB TestComplaints
     Check (ReadText%("|GAIN = 3") = CFGBAD), "a gain the card does not have is refused"
     Check (CfgMessage$ = "SEARCH.CFG line 2: GAIN must be 1, 2, 4 or 8"), "with the gains it has: " + CfgMessage$
     Check (ReadText%("LEDS = 100") = CFGBAD), "an LED pattern with low bits is refused"
+    Check (ReadText%("AZLEDS = 0") = CFGBAD), "a sweep with no LED lit is refused"
+    Check (LEFT$(CfgMessage$, 48) = "SEARCH.CFG line 1: AZLEDS is a port C pattern fr"), "under its own name: " + CfgMessage$
     Check (ReadText%("COMPORT = COM3") = CFGBAD), "only COM1 and COM2 are offered"
     Check (CfgMessage$ = "SEARCH.CFG line 1: COMPORT must be COM1 or COM2"), "and said so: " + CfgMessage$
     Check (ReadText%("LOADOZ = heavy") = CFGBAD), "a word where a number belongs is refused"

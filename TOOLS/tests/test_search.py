@@ -173,3 +173,42 @@ def test_a_lamp_switched_on_during_the_first_row_is_not_taken_for_the_leds(progr
         "target": {"placement": "explicit", "point": [8.4273, -15.3338, 8.0025]}}), program=program)
     assert run.verdict.success, run.verdict.text()
     assert "to row 2" not in run.transcript
+
+
+def _led_patterns(run) -> list[int]:
+    """The port C patterns the LEDs were switched to, in order, repeats dropped."""
+    patterns: list[int] = []
+    for _, lit in run.bench.optics.led_history:
+        value = sum(bit for bit, on in zip((128, 64, 32, 16), lit) if on)
+        if not patterns or patterns[-1] != value:
+            patterns.append(value)
+    return patterns
+
+
+def test_uneven_leds_and_a_dead_one_do_not_pull_the_hand_off_the_point(program):
+    """LEDs 30 % apart in brightness and LED 3 (the one below the point)
+    dead: with all four lit the brightest spot on the last shell sits
+    towards the bright ones, and the hand ended 0.19 in from the point.
+    The last azimuth sweep lights LEDs 1 and 3, the last elevation sweep
+    LEDs 2 and 4; each pair lies on a line through the point across its
+    sweep, so the peak is on the point however the two differ (a pair with
+    a dead LED is one LED on that line)."""
+    run = operator_search(load_profile("nominal").with_overrides({
+        "seeds": {"master": 2}, "leds": {"intensity_spread": 0.3, "dead": [3]},
+        "target": {"placement": "explicit", "point": shell_point(-40.0, 5.0)}}), program=program)
+    assert run.verdict.success, run.verdict.text()
+    assert run.verdict.hand_error_in < 0.1
+    patterns = _led_patterns(run)
+    assert patterns[patterns.index(160) + 1] == 80, patterns
+
+
+def test_a_pair_that_shows_no_light_gets_its_sweep_again_with_all_leds(program):
+    """With LEDs 1 and 3 both dead the last azimuth sweep sees only the
+    room: it is repeated with all four lit, and the search still ends on
+    the point."""
+    run = operator_search(load_profile("nominal").with_overrides({
+        "seeds": {"master": 1}, "leds": {"dead": [1, 3]},
+        "target": {"placement": "explicit", "point": shell_point(20.0, 18.8)}}), program=program)
+    assert run.verdict.success, run.verdict.text()
+    patterns = _led_patterns(run)
+    assert patterns[patterns.index(160):patterns.index(160) + 3] == [160, 240, 80], patterns
