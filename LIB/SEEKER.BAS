@@ -218,11 +218,14 @@ END FUNCTION
 ' readings (any short stretch of a flank has the slope going on before
 ' it or after it), and less light fades out as slowly as the cell
 ' forgets it, so neither does.  Of the positions along a step, the one
-' with the largest change is taken: the readings within it are set to
-' the level before it and every later reading is lowered by it.  steps%
-' counts the steps.
+' with the largest change is taken.  The step's height is measured from
+' the reading before it to the one 2 * SKSTEPSPAN after it, because most
+' of a cell's rise comes within the step but a slow tail of it (a fifth,
+' on the worn bench's aged cell) comes after.  The readings in between
+' are set to the level before the step and every later reading is
+' lowered by its height.  steps% counts the steps.
 SUB SkRemoveSteps (values!(), first%, last%, minJump!, steps%)
-    DIM k%, best%, j%, jump!, bestJump!
+    DIM k%, best%, j%, jump!, bestJump!, settled%
     steps% = 0
     k% = first% + 3 * SKSTEPSPAN
     DO WHILE k% + 2 * SKSTEPSPAN <= last%
@@ -244,14 +247,16 @@ SUB SkRemoveSteps (values!(), first%, last%, minJump!, steps%)
                 k% = k% + 1
             LOOP
             IF best% > 0 THEN
-                FOR j% = best% - SKSTEPSPAN + 1 TO best% - 1
+                settled% = best% + 2 * SKSTEPSPAN
+                bestJump! = values!(settled%) - values!(best% - SKSTEPSPAN)
+                FOR j% = best% - SKSTEPSPAN + 1 TO settled% - 1
                     values!(j%) = values!(best% - SKSTEPSPAN)
                 NEXT j%
-                FOR j% = best% TO last%
+                FOR j% = settled% TO last%
                     values!(j%) = values!(j%) - bestJump!
                 NEXT j%
                 steps% = steps% + 1
-                k% = best% + 2 * SKSTEPSPAN
+                k% = settled%
             END IF
         END IF
         k% = k% + 1

@@ -278,11 +278,14 @@ END FUNCTION
 ' readings (any short stretch of a flank has the slope going on before
 ' it or after it), and less light fades out as slowly as the cell
 ' forgets it, so neither does.  Of the positions along a step, the one
-' with the largest change is taken: the readings within it are set to
-' the level before it and every later reading is lowered by it.  steps%
-' counts the steps.
+' with the largest change is taken.  The step's height is measured from
+' the reading before it to the one 2 * SKSTEPSPAN after it, because most
+' of a cell's rise comes within the step but a slow tail of it (a fifth,
+' on the worn bench's aged cell) comes after.  The readings in between
+' are set to the level before the step and every later reading is
+' lowered by its height.  steps% counts the steps.
 SUB SkRemoveSteps (values!(), first%, last%, minJump!, steps%)
-    DIM k%, best%, j%, jump!, bestJump!
+    DIM k%, best%, j%, jump!, bestJump!, settled%
     steps% = 0
     k% = first% + 3 * SKSTEPSPAN
     DO WHILE k% + 2 * SKSTEPSPAN <= last%
@@ -304,14 +307,16 @@ SUB SkRemoveSteps (values!(), first%, last%, minJump!, steps%)
                 k% = k% + 1
             LOOP
             IF best% > 0 THEN
-                FOR j% = best% - SKSTEPSPAN + 1 TO best% - 1
+                settled% = best% + 2 * SKSTEPSPAN
+                bestJump! = values!(settled%) - values!(best% - SKSTEPSPAN)
+                FOR j% = best% - SKSTEPSPAN + 1 TO settled% - 1
                     values!(j%) = values!(best% - SKSTEPSPAN)
                 NEXT j%
-                FOR j% = best% TO last%
+                FOR j% = settled% TO last%
                     values!(j%) = values!(j%) - bestJump!
                 NEXT j%
                 steps% = steps% + 1
-                k% = best% + 2 * SKSTEPSPAN
+                k% = settled%
             END IF
         END IF
         k% = k% + 1
@@ -463,17 +468,35 @@ SUB TestRemoveSteps
     DIM v!(1 TO LONGSAMPLES), k%, steps%, p!
     ' Room light drifting down half a count a reading, a lamp adding 100
     ' from reading 60 on.  The change across 12 readings is first whole
-    ' at reading 60: 100 - 6 = 94, taken off readings 60 to 120; readings
-    ' 49 to 59 take reading 48's value, 1000 - 24.
+    ' at reading 60; the step is measured from reading 48 to reading 84,
+    ' 24 after it, so it includes 36 readings of the drift: 100 - 18 = 82,
+    ' taken off readings 84 to 120 (the last: 1000 - 60 + 100 - 82 = 958);
+    ' readings 49 to 83 take reading 48's value, 1000 - 24 = 976.
     FOR k% = 1 TO LONGSAMPLES
         v!(k%) = 1000 - .5 * k%
         IF k% >= 60 THEN v!(k%) = v!(k%) + 100
     NEXT k%
     SkRemoveSteps v!(), 1, LONGSAMPLES, 40, steps%
     Check (steps% = 1), "one step on a slope: got" + STR$(steps%)
-    CheckNear CDBL(v!(LONGSAMPLES)), 946#, .001#, "the last reading lowered by the step"
+    CheckNear CDBL(v!(LONGSAMPLES)), 958#, .001#, "the last reading lowered by the step"
     CheckNear CDBL(v!(55)), 976#, .001#, "a reading within the step set to the level before it"
+    CheckNear CDBL(v!(80)), 976#, .001#, "and one in the 24 after it"
+    CheckNear CDBL(v!(84)), 976#, .001#, "the first reading lowered joins the level before"
     CheckNear CDBL(v!(40)), 980#, .001#, "a reading before the step kept"
+
+    ' A cell with a slow tail: of a lamp's 100 counts, 80 come at reading
+    ' 60 and the other 20 evenly over the 24 readings after.  The largest
+    ' change across 12 readings is at reading 71, 80 + 20 * 11 / 24; from
+    ' reading 59 to reading 95 the step is the whole 100, so the readings
+    ' after it are flat at 1000 again.
+    FOR k% = 1 TO LONGSAMPLES
+        v!(k%) = 1000
+        IF k% >= 60 THEN v!(k%) = 1080 + 20 * (k% - 60) / 24
+        IF k% >= 84 THEN v!(k%) = 1100
+    NEXT k%
+    SkRemoveSteps v!(), 1, LONGSAMPLES, 40, steps%
+    Check (steps% = 1), "one step with a slow tail: got" + STR$(steps%)
+    CheckNear CDBL(v!(LONGSAMPLES)), 1000#, .001#, "its tail taken out too"
 
     ' A broad bump of 600 (the LEDs seen in passing) and a narrow one.
     FOR k% = 1 TO LONGSAMPLES

@@ -110,17 +110,35 @@ SUB TestRemoveSteps
     DIM v!(1 TO LONGSAMPLES), k%, steps%, p!
     ' Room light drifting down half a count a reading, a lamp adding 100
     ' from reading 60 on.  The change across 12 readings is first whole
-    ' at reading 60: 100 - 6 = 94, taken off readings 60 to 120; readings
-    ' 49 to 59 take reading 48's value, 1000 - 24.
+    ' at reading 60; the step is measured from reading 48 to reading 84,
+    ' 24 after it, so it includes 36 readings of the drift: 100 - 18 = 82,
+    ' taken off readings 84 to 120 (the last: 1000 - 60 + 100 - 82 = 958);
+    ' readings 49 to 83 take reading 48's value, 1000 - 24 = 976.
     FOR k% = 1 TO LONGSAMPLES
         v!(k%) = 1000 - .5 * k%
         IF k% >= 60 THEN v!(k%) = v!(k%) + 100
     NEXT k%
     SkRemoveSteps v!(), 1, LONGSAMPLES, 40, steps%
     Check (steps% = 1), "one step on a slope: got" + STR$(steps%)
-    CheckNear CDBL(v!(LONGSAMPLES)), 946#, .001#, "the last reading lowered by the step"
+    CheckNear CDBL(v!(LONGSAMPLES)), 958#, .001#, "the last reading lowered by the step"
     CheckNear CDBL(v!(55)), 976#, .001#, "a reading within the step set to the level before it"
+    CheckNear CDBL(v!(80)), 976#, .001#, "and one in the 24 after it"
+    CheckNear CDBL(v!(84)), 976#, .001#, "the first reading lowered joins the level before"
     CheckNear CDBL(v!(40)), 980#, .001#, "a reading before the step kept"
+
+    ' A cell with a slow tail: of a lamp's 100 counts, 80 come at reading
+    ' 60 and the other 20 evenly over the 24 readings after.  The largest
+    ' change across 12 readings is at reading 71, 80 + 20 * 11 / 24; from
+    ' reading 59 to reading 95 the step is the whole 100, so the readings
+    ' after it are flat at 1000 again.
+    FOR k% = 1 TO LONGSAMPLES
+        v!(k%) = 1000
+        IF k% >= 60 THEN v!(k%) = 1080 + 20 * (k% - 60) / 24
+        IF k% >= 84 THEN v!(k%) = 1100
+    NEXT k%
+    SkRemoveSteps v!(), 1, LONGSAMPLES, 40, steps%
+    Check (steps% = 1), "one step with a slow tail: got" + STR$(steps%)
+    CheckNear CDBL(v!(LONGSAMPLES)), 1000#, .001#, "its tail taken out too"
 
     ' A broad bump of 600 (the LEDs seen in passing) and a narrow one.
     FOR k% = 1 TO LONGSAMPLES
