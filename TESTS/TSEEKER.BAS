@@ -25,6 +25,7 @@
 DECLARE FUNCTION SkArcSin! (s!)
 DECLARE FUNCTION SkClamp! (x!, lo!, hi!)
 DECLARE FUNCTION SkDetrendedPeak% (values!(), first%, last%, halfWidth%, smooth%, maxStep!, height!)
+DECLARE FUNCTION SkIsStep% (values!(), k%, jump!, minJump!)
 DECLARE FUNCTION SkLowestElevation! (reach!, minHeight!, shoulderHeight!)
 DECLARE FUNCTION SkPeakIndex! (values!(), first%, last%, halfWidth%)
 DECLARE FUNCTION SkPeakPassed% (top!, floorBefore!, latest!, minRise!, dropShare!)
@@ -268,38 +269,50 @@ FUNCTION SkReadingFraction! (k%, n%, blockSec!, leadSec!, tailSec!)
     SkReadingFraction! = SkClamp!(((k% - .5) * blockSec! - leadSec!) / moving!, 0, 1)
 END FUNCTION
 
+' True when the rise jump! across the SKSTEPSPAN readings up to reading
+' k% is a step of room light (SkRemoveSteps): the readings are flat over
+' the 2 * SKSTEPSPAN before it and over the 2 * SKSTEPSPAN that start
+' SKSTEPSPAN after it (past the slow tail of the cell's rise), changing by
+' at most a quarter of the rise, and the level 2 * SKSTEPSPAN after it
+' stands more than minJump! above the level before (a spike that falls
+' back does not).  Needs readings k% - 3 * SKSTEPSPAN to k% + 3 * SKSTEPSPAN.
+FUNCTION SkIsStep% (values!(), k%, jump!, minJump!)
+    DIM before!, after!, moved!
+    before! = values!(k% - SKSTEPSPAN) - values!(k% - 3 * SKSTEPSPAN)
+    after! = values!(k% + 3 * SKSTEPSPAN) - values!(k% + SKSTEPSPAN)
+    moved! = values!(k% + 2 * SKSTEPSPAN) - values!(k% - SKSTEPSPAN)
+    SkIsStep% = ABS(before!) <= jump! / 4 AND ABS(after!) <= jump! / 4 AND moved! > minJump!
+END FUNCTION
+
 ' Takes the steps of room light out of readings first% to last%, so that
 ' a lamp switched on during a sweep does not stand out as a peak.  A step
-' is a change of more than minJump! across SKSTEPSPAN readings, with the
-' readings on either side of it flat: the change over the 2 * SKSTEPSPAN
-' readings before it and over the 2 * SKSTEPSPAN after it is at most a
-' quarter of it.  The cell follows more light within a few readings, so a
-' lamp switched on makes one; the LEDs' bump rises and falls over many
-' readings (any short stretch of a flank has the slope going on before
-' it or after it), and less light fades out as slowly as the cell
-' forgets it, so neither does.  Of the positions along a step, the one
-' with the largest change is taken.  The step's height is measured from
-' the reading before it to the one 2 * SKSTEPSPAN after it, because most
-' of a cell's rise comes within the step but a slow tail of it (a fifth,
-' on the worn bench's aged cell) comes after.  The readings in between
-' are set to the level before the step and every later reading is
-' lowered by its height.  steps% counts the steps.
+' is a rise of more than minJump! across SKSTEPSPAN readings with flat
+' readings on either side (SkIsStep%).  The cell follows more light within
+' a few readings, so a lamp switched on makes one, though the last fifth
+' or so of the rise (on the worn bench's aged cell) comes over the next
+' SKSTEPSPAN or two.  The LEDs' bump rises and falls over many readings
+' (any short stretch of a flank has the slope going on before it or after
+' it), and less light fades out as slowly as the cell forgets it, so
+' neither makes one; only rises are looked at.  Of the positions along a
+' step, the one with the largest rise is taken.  The step's height is the change from the
+' reading before the jump to the one 2 * SKSTEPSPAN after it, slow tail
+' included; the readings in between are set to the level before, and
+' every later reading is lowered by the height.  steps% counts the steps.
 SUB SkRemoveSteps (values!(), first%, last%, minJump!, steps%)
-    DIM k%, best%, j%, jump!, bestJump!, settled%
+    DIM k%, best%, j%, jump!, bestJump!, height!, settled%
     steps% = 0
     k% = first% + 3 * SKSTEPSPAN
-    DO WHILE k% + 2 * SKSTEPSPAN <= last%
-        IF ABS(values!(k%) - values!(k% - SKSTEPSPAN)) > minJump! THEN
-            ' The positions with a large change run together; of those
-            ' with flat readings either side, the largest change spans
-            ' the whole step.
+    DO WHILE k% + 3 * SKSTEPSPAN <= last%
+        IF values!(k%) - values!(k% - SKSTEPSPAN) > minJump! THEN
+            ' The positions with a large rise run together: of those that
+            ' are steps, the largest rise spans the whole of it.
             best% = 0
             bestJump! = 0
-            DO WHILE k% + 2 * SKSTEPSPAN <= last%
+            DO WHILE k% + 3 * SKSTEPSPAN <= last%
                 jump! = values!(k%) - values!(k% - SKSTEPSPAN)
-                IF ABS(jump!) <= minJump! THEN EXIT DO
-                IF ABS(jump!) > ABS(bestJump!) THEN
-                    IF ABS(values!(k% - SKSTEPSPAN) - values!(k% - 3 * SKSTEPSPAN)) <= ABS(jump!) / 4 AND ABS(values!(k% + 2 * SKSTEPSPAN) - values!(k%)) <= ABS(jump!) / 4 THEN
+                IF jump! <= minJump! THEN EXIT DO
+                IF jump! > bestJump! THEN
+                    IF SkIsStep%(values!(), k%, jump!, minJump!) THEN
                         best% = k%
                         bestJump! = jump!
                     END IF
@@ -308,12 +321,12 @@ SUB SkRemoveSteps (values!(), first%, last%, minJump!, steps%)
             LOOP
             IF best% > 0 THEN
                 settled% = best% + 2 * SKSTEPSPAN
-                bestJump! = values!(settled%) - values!(best% - SKSTEPSPAN)
+                height! = values!(settled%) - values!(best% - SKSTEPSPAN)
                 FOR j% = best% - SKSTEPSPAN + 1 TO settled% - 1
                     values!(j%) = values!(best% - SKSTEPSPAN)
                 NEXT j%
                 FOR j% = settled% TO last%
-                    values!(j%) = values!(j%) - bestJump!
+                    values!(j%) = values!(j%) - height!
                 NEXT j%
                 steps% = steps% + 1
                 k% = settled%
@@ -497,6 +510,22 @@ SUB TestRemoveSteps
     SkRemoveSteps v!(), 1, LONGSAMPLES, 40, steps%
     Check (steps% = 1), "one step with a slow tail: got" + STR$(steps%)
     CheckNear CDBL(v!(LONGSAMPLES)), 1000#, .001#, "its tail taken out too"
+
+    ' A cell whose rise is a lag of 8 readings: 1000 + 100 (1 - e^(-t/8))
+    ' from reading 60.  No 12 readings hold more than 78 of the 100, and
+    ' 21 of it still comes in the 24 readings after, so the flatness after
+    ' the jump is measured from 12 readings past it.  The largest jump is
+    ' at reading 72, the step from reading 60 to reading 96 is
+    ' 100 (1 - e^-4.5), and the last reading keeps what comes later still:
+    ' 1000 + 100 (e^-4.5 - e^-7.5) = 1001.056.
+    FOR k% = 1 TO LONGSAMPLES
+        v!(k%) = 1000
+        IF k% >= 60 THEN v!(k%) = 1000 + 100 * (1 - EXP(-(k% - 60) / 8))
+    NEXT k%
+    SkRemoveSteps v!(), 1, LONGSAMPLES, 40, steps%
+    Check (steps% = 1), "a step with a lagging rise: got" + STR$(steps%)
+    CheckNear CDBL(v!(LONGSAMPLES)), 1001.056#, .001#, "nearly all of it taken out"
+    CheckNear CDBL(v!(90)), 1000#, .001#, "the readings within it at the level before"
 
     ' A broad bump of 600 (the LEDs seen in passing) and a narrow one.
     FOR k% = 1 TO LONGSAMPLES

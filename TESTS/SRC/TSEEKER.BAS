@@ -140,6 +140,22 @@ SUB TestRemoveSteps
     Check (steps% = 1), "one step with a slow tail: got" + STR$(steps%)
     CheckNear CDBL(v!(LONGSAMPLES)), 1000#, .001#, "its tail taken out too"
 
+    ' A cell whose rise is a lag of 8 readings: 1000 + 100 (1 - e^(-t/8))
+    ' from reading 60.  No 12 readings hold more than 78 of the 100, and
+    ' 21 of it still comes in the 24 readings after, so the flatness after
+    ' the jump is measured from 12 readings past it.  The largest jump is
+    ' at reading 72, the step from reading 60 to reading 96 is
+    ' 100 (1 - e^-4.5), and the last reading keeps what comes later still:
+    ' 1000 + 100 (e^-4.5 - e^-7.5) = 1001.056.
+    FOR k% = 1 TO LONGSAMPLES
+        v!(k%) = 1000
+        IF k% >= 60 THEN v!(k%) = 1000 + 100 * (1 - EXP(-(k% - 60) / 8))
+    NEXT k%
+    SkRemoveSteps v!(), 1, LONGSAMPLES, 40, steps%
+    Check (steps% = 1), "a step with a lagging rise: got" + STR$(steps%)
+    CheckNear CDBL(v!(LONGSAMPLES)), 1001.056#, .001#, "nearly all of it taken out"
+    CheckNear CDBL(v!(90)), 1000#, .001#, "the readings within it at the level before"
+
     ' A broad bump of 600 (the LEDs seen in passing) and a narrow one.
     FOR k% = 1 TO LONGSAMPLES
         v!(k%) = 1000 + 600 * EXP(-((k% - 60) / 20) ^ 2)
