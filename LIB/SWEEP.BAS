@@ -466,9 +466,17 @@ FUNCTION SwStandsOut% ()
 END FUNCTION
 
 ' True when the current sweep's top reading lies more than SWEDGE readings
-' from either end, so that the peak cannot lie beyond the sweep.
+' from either end and stands MINSIGNAL / SWFAINTSHARE above its first and
+' its last reading, so that the peak cannot lie beyond the sweep.  A sweep
+' that starts on the far side of the light falls from its first reading,
+' but the arm starts slowly and the readings are noisy, so its top may be
+' a few readings in; the margin keeps that from counting as inside.
 FUNCTION SwTopInside% ()
-    SwTopInside% = Sweep.TopAt > SWEDGE AND Sweep.TopAt <= Sweep.Count - SWEDGE
+    DIM margin!
+    SwTopInside% = 0
+    IF Sweep.TopAt <= SWEDGE OR Sweep.TopAt > Sweep.Count - SWEDGE THEN EXIT FUNCTION
+    margin! = Setting.MinSignal / SWFAINTSHARE
+    IF Sweep.Top - SwReading(1) >= margin! AND Sweep.Top - SwReading(Sweep.Count) >= margin! THEN SwTopInside% = -1
 END FUNCTION
 
 ' Lights the LEDs of port C pattern pattern%; SWSENSORFAIL (with the
