@@ -212,3 +212,18 @@ def test_a_pair_that_shows_no_light_gets_its_sweep_again_with_all_leds(program):
     assert run.verdict.success, run.verdict.text()
     patterns = _led_patterns(run)
     assert patterns[patterns.index(160):patterns.index(160) + 3] == [160, 240, 80], patterns
+
+
+def test_a_climb_sweep_that_starts_past_the_peak_is_moved(program):
+    """Worn bench: first light put this point 20 degrees off, so the 13 in
+    sweep started 8 degrees past the peak, on its far flank, and fell from
+    its first reading.  Noise put its top 4 readings in, which counted as
+    inside, and the search ended 1.3 in from the point.  A top must also
+    stand 10 counts above the sweep's first and last readings; the sweep
+    is then moved towards its start and finds the point."""
+    run = operator_search(load_profile("worn").with_overrides({
+        "seeds": {"master": 12},
+        "target": {"placement": "explicit",
+                   "point": [10.260761739219264, -6.411635538081965, 20.32348441916936]}}),
+        program=program)
+    assert run.verdict.success, run.verdict.text()
