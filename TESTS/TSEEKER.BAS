@@ -284,9 +284,9 @@ FUNCTION SkIsStep% (values!(), k%, jump!, minJump!)
     SkIsStep% = ABS(before!) <= jump! / 4 AND ABS(after!) <= jump! / 4 AND moved! > minJump!
 END FUNCTION
 
-' Takes the steps of room light out of readings first% to last%, so that
-' a lamp switched on during a sweep does not stand out as a peak.  A step
-' is a rise of more than minJump! across SKSTEPSPAN readings with flat
+' Takes the steps of room light out of readings first% to last%, so that a
+' lamp switched on during a sweep does not stand out as a peak.  A step is
+' a rise of more than minJump! across SKSTEPSPAN readings with flat
 ' readings on either side (SkIsStep%).  The cell follows more light within
 ' a few readings, so a lamp switched on makes one, though the last fifth
 ' or so of the rise (on the worn bench's aged cell) comes over the next
@@ -294,10 +294,11 @@ END FUNCTION
 ' (any short stretch of a flank has the slope going on before it or after
 ' it), and less light fades out as slowly as the cell forgets it, so
 ' neither makes one; only rises are looked at.  Of the positions along a
-' step, the one with the largest rise is taken.  The step's height is the change from the
-' reading before the jump to the one 2 * SKSTEPSPAN after it, slow tail
-' included; the readings in between are set to the level before, and
-' every later reading is lowered by the height.  steps% counts the steps.
+' step, the one with the largest rise is taken.  The step's height is the
+' change from the reading before the jump to the one 2 * SKSTEPSPAN after
+' it, slow tail included; the readings in between are set to the level
+' before, and every later reading is lowered by the height.  steps% counts
+' the steps.
 SUB SkRemoveSteps (values!(), first%, last%, minJump!, steps%)
     DIM k%, best%, j%, jump!, bestJump!, height!, settled%
     steps% = 0
