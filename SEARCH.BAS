@@ -318,14 +318,15 @@ DECLARE FUNCTION SwMove% (az!, el!, radius!, tilt!, sp%, sampling%)
 DECLARE FUNCTION SwStandsOut% ()
 DECLARE FUNCTION SwSweepTo% (az!, el!, radius!, tilt!, sp%, segmentDeg!, stopEarly%)
 DECLARE FUNCTION SwTopInside% ()
+DECLARE FUNCTION SwTrendPeak% (az!, el!, least!)
 DECLARE FUNCTION SwTargetFor% (az!, el!, radius!, target AS ANY)
 DECLARE FUNCTION SwTilted% (tilt!, target AS ANY)
 DECLARE FUNCTION SwTiltLimit! (az!, el!, tilt!)
 DECLARE SUB SwBegin ()
 DECLARE SUB SwInit (searchStart!, blockReads%, blockSec!, dark!)
+DECLARE SUB SwLocate (az!, el!)
 DECLARE SUB SwPeak (az!, el!, strict%)
 DECLARE SUB SwShow (phase$)
-DECLARE SUB SwTrendPeak (az!, el!)
 '==== LIB/MAIN.BAS: heading and DECLAREs ====
 ' MAIN.BAS - SEARCH.BAS's main program: Lab 1's search for the unknown
 ' point at the end of the TeachMover's reach.
@@ -732,6 +733,14 @@ CONST SWPEAKWINDOW = 12
 ' over this many neighbours either side.
 CONST SWTRENDDEG = 25
 CONST SWTRENDSMOOTH = 3
+' In a bright room (SWLOOKDARK) the room light drifts (on the bright
+' benches by 15 % over 20 s), and over a row of 10 s that makes a hump of
+' up to 44 counts of prominence, more than a faint LED bump.  There a
+' row's peak is taken on prominence only if it rises SWDRIFTRISE times
+' MINSIGNAL; below that the second look, which a hump 10 s wide hardly
+' moves, comes first, and takes a bump of MINSIGNAL / SWDRIFTFAINT.
+CONST SWDRIFTRISE = 1.25
+CONST SWDRIFTFAINT = 8
 ' First light's look up and down (SwLook%): the wrist tilts the hand from
 ' at most SWLOOKUP degrees above the radius down to at most SWLOOKDOWN
 ' below it (less where it cannot bend so far; tried SWLOOKSTEP apart), in
@@ -2669,6 +2678,7 @@ END FUNCTION
 ' there.  found% is false when neither saw the light rise by MINSIGNAL.
 FUNCTION SwFirstLight% (row%, found%, az!, el!)
     DIM status%, lowest!, rowEl!, fromAz!, toAz!, radius!, highEl!, lowEl!, looked%, floorEl!, steps%
+    DIM rise!, seen%
     found% = 0
     lowest! = SkLowestElevation!(Setting.Reach, Setting.MinHeight, KINSHOULDERHEIGHT)
     SELECT CASE row%
@@ -2719,8 +2729,14 @@ FUNCTION SwFirstLight% (row%, found%, az!, el!)
     ' elevation sweep through it (which must then see MINSIGNAL) is
     ' cheaper than another row.
     SwPeak az!, el!, -1
-    IF Sweep.Top - Sweep.FloorBefore < Setting.MinSignal / SWFAINTSHARE THEN SwTrendPeak az!, el!
-    IF Sweep.Top - Sweep.FloorBefore < Setting.MinSignal / SWFAINTSHARE THEN
+    rise! = Sweep.Top - Sweep.FloorBefore
+    seen% = rise! >= Setting.MinSignal / SWFAINTSHARE
+    IF Sweep.Dark >= SWLOOKDARK AND rise! < SWDRIFTRISE * Setting.MinSignal THEN
+        IF SwTrendPeak%(az!, el!, Setting.MinSignal / SWDRIFTFAINT) THEN seen% = -1
+    ELSEIF NOT seen% THEN
+        seen% = SwTrendPeak%(az!, el!, Setting.MinSignal / SWFAINTSHARE)
+    END IF
+    IF NOT seen% THEN
         SwFirstLight% = ROBOK
         EXIT FUNCTION
     END IF
@@ -3032,16 +3048,13 @@ FUNCTION SwMove% (az!, el!, radius!, tilt!, sp%, sampling%)
     SwMove% = ROBOK
 END FUNCTION
 
-' Where the current sweep peaked: the pose of its peak reading (smoothed,
-' interpolated), corrected for the time the command took to reach the
-' robot and for the cell's lag.  The peak is the most prominent reading
-' (SkProminentPeak%).  With strict% false, when nothing stands out even
+' The current sweep's peak: the most prominent reading (SkProminentPeak%),
+' located by SwLocate.  With strict% false, when nothing stands out even
 ' by a faint rise, it is the reading that rose most instead (a climb sweep
 ' whose peak lies beyond its end rises to the end, and must be moved that
-' way).  Top, TopAt and FloorBefore are set to the one taken, and PeakTilt
-' to the hand's tilt there.
+' way).  Top, TopAt and FloorBefore are set to the one taken.
 SUB SwPeak (az!, el!, strict%)
-    DIM first%, last%, at!, k%, segNo%, n%, f!, lead!, tail!, prominence!
+    DIM k%, prominence!
     IF Sweep.Count = 0 THEN EXIT SUB
     k% = SkProminentPeak%(SwReading(), 1, Sweep.Count, prominence!)
     IF strict% OR prominence! >= Setting.MinSignal / SWFAINTSHARE THEN
@@ -3049,6 +3062,15 @@ SUB SwPeak (az!, el!, strict%)
         Sweep.Top = SwReading(k%)
         Sweep.FloorBefore = Sweep.Top - prominence!
     END IF
+    SwLocate az!, el!
+END SUB
+
+' Where the current sweep peaked: the pose of reading Sweep.TopAt's peak
+' (smoothed, interpolated), corrected for the time the command took to
+' reach the robot and for the cell's lag; PeakTilt is set to the hand's
+' tilt there.
+SUB SwLocate (az!, el!)
+    DIM first%, last%, at!, k%, segNo%, n%, f!, lead!, tail!
     IF Sweep.TopAt = 0 THEN EXIT SUB
     first% = Sweep.TopAt - SWPEAKWINDOW
     last% = Sweep.TopAt + SWPEAKWINDOW
@@ -3085,24 +3107,27 @@ FUNCTION SwSegmentOf% (k%)
     SwSegmentOf% = segNo%
 END FUNCTION
 
-' A second look at a row in which nothing stood out: in a bright room
-' whose light drifts, a point far above or below the row is a broad bump
-' of a few counts on a slope.  Takes the bump standing highest above the
+' A second look at a row: in a bright room whose light drifts, a point
+' far above or below the row is a broad bump of a few counts on a slope
+' or on the drift's hump.  Finds the bump standing highest above the
 ' straight line through the readings SWTRENDDEG either side of it
-' (SkDetrendedPeak%) when it beats the prominence found, and locates it
-' the way SwPeak does.
-SUB SwTrendPeak (az!, el!)
+' (SkDetrendedPeak%); if it stands at least least! counts above that line
+' it becomes the row's peak, located the way SwPeak does, and the
+' function is true.
+FUNCTION SwTrendPeak% (az!, el!, least!)
     DIM k%, height!, perDegree!, halfWidth%
-    IF Sweep.Count = 0 OR Sweep.Segments = 0 THEN EXIT SUB
+    SwTrendPeak% = 0
+    IF Sweep.Count = 0 OR Sweep.Segments = 0 THEN EXIT FUNCTION
     perDegree! = Sweep.Count / (ABS(SegToAz(Sweep.Segments) - SegFromAz(1)) + .001)
     halfWidth% = INT(SWTRENDDEG * perDegree!)
     k% = SkDetrendedPeak%(SwReading(), 1, Sweep.Count, halfWidth%, SWTRENDSMOOTH, Setting.MinSignal / 2, height!)
-    IF height! <= Sweep.Top - Sweep.FloorBefore THEN EXIT SUB
+    IF height! < least! THEN EXIT FUNCTION
     Sweep.TopAt = k%
     Sweep.Top = SwReading(k%)
     Sweep.FloorBefore = Sweep.Top - height!
-    SwPeak az!, el!, 0
-END SUB
+    SwLocate az!, el!
+    SwTrendPeak% = -1
+END FUNCTION
 
 ' The status block for phase$.
 SUB SwShow (phase$)
