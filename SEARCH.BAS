@@ -313,6 +313,7 @@ DECLARE FUNCTION SwLight% (pattern%)
 DECLARE FUNCTION SwLine% (fromAz!, fromEl!, toAz!, toEl!, radius!, sp%, az!, el!)
 DECLARE FUNCTION SwLook% (peakAz!, el!, highEl!, lowEl!, looked%)
 DECLARE FUNCTION SwMessage$ ()
+DECLARE FUNCTION SwPassedClean% ()
 DECLARE FUNCTION SwSegmentOf% (k%)
 DECLARE FUNCTION SwMove% (az!, el!, radius!, tilt!, sp%, sampling%)
 DECLARE FUNCTION SwStandsOut% ()
@@ -2726,11 +2727,14 @@ FUNCTION SwFirstLight% (row%, found%, az!, el!)
     ' whose top would otherwise stand out as much as the LEDs.
     SkRemoveSteps SwReading(), 1, Sweep.Count, Setting.MinSignal, steps%
     ' A point far above or below the row shows only as a faint rise; the
-    ' elevation sweep through it (which must then see MINSIGNAL) is
-    ' cheaper than another row.
+    ' elevation sweep through it (which must then see MINSIGNAL /
+    ' SWELEVSHARE) is cheaper than another row.
     SwPeak az!, el!, -1
     rise! = Sweep.Top - Sweep.FloorBefore
     seen% = rise! >= Setting.MinSignal / SWFAINTSHARE
+    ' In a bright room a rise below SWDRIFTRISE * MINSIGNAL may be the
+    ' room light's drift, so the second look decides; elsewhere it is
+    ' asked only when nothing stood out.
     IF Sweep.Dark >= SWLOOKDARK AND rise! < SWDRIFTRISE * Setting.MinSignal THEN
         IF SwTrendPeak%(az!, el!, Setting.MinSignal / SWDRIFTFAINT) THEN seen% = -1
     ELSEIF NOT seen% THEN
@@ -2762,13 +2766,14 @@ FUNCTION SwFirstLight% (row%, found%, az!, el!)
             status% = SwSweepTo%(az!, SkClamp!(lowEl!, floorEl!, highEl!), radius!, 0, ROBAUTOSPEED, SWSEGMENTDEG, -1)
         END IF
         ' Not yet past the peak: the light lies lower still.
-        IF status% = ROBOK AND NOT SkPeakPassed%(Sweep.Top, Sweep.FloorBefore, Sweep.Latest, Setting.MinSignal, SWDROPSHARE) THEN
+        IF status% = ROBOK AND NOT SwPassedClean% THEN
             status% = SwSweepTo%(az!, floorEl!, radius!, 0, ROBAUTOSPEED, SWSEGMENTDEG, -1)
         END IF
         IF status% <> ROBOK THEN
             SwFirstLight% = status%
             EXIT FUNCTION
         END IF
+        SkRemoveSteps SwReading(), 1, Sweep.Count, Setting.MinSignal, steps%
         SwPeak az!, el!, -1
         ' Brightest at the start, the light lies higher than the look said;
         ' no clear rise, the look was misled (room light, a reflection).
@@ -2786,6 +2791,7 @@ FUNCTION SwFirstLight% (row%, found%, az!, el!)
             SwFirstLight% = status%
             EXIT FUNCTION
         END IF
+        SkRemoveSteps SwReading(), 1, Sweep.Count, Setting.MinSignal, steps%
         SwPeak az!, el!, -1
     END IF
     ' In a bright room the cell is high on its curve, where the LEDs add
@@ -3048,6 +3054,48 @@ FUNCTION SwMove% (az!, el!, radius!, tilt!, sp%, sampling%)
     SwMove% = ROBOK
 END FUNCTION
 
+' True when the current sweep has passed its peak (SkPeakPassed%, on the
+' largest rise above an earlier reading, as SwMove% follows it), also with
+' the steps of room light taken out of its readings: a lamp switched on
+' as the hand tilts down towards the darker table is a rise and a fall
+' that is no peak at all.  Only a step within the rise can matter, so the
+' readings are cleaned (a copy, by SkRemoveSteps) only if one is there.
+FUNCTION SwPassedClean% ()
+    DIM k%, jump!, stepped%, steps%, lowest!, top!, floorBefore!
+    SwPassedClean% = 0
+    IF NOT SkPeakPassed%(Sweep.Top, Sweep.FloorBefore, Sweep.Latest, Setting.MinSignal, SWDROPSHARE) THEN EXIT FUNCTION
+    ' Back from the top to the lowest reading before it.
+    k% = Sweep.TopAt
+    DO WHILE k% > 3 * SKSTEPSPAN AND NOT stepped%
+        IF SwReading(k%) <= Sweep.FloorBefore THEN EXIT DO
+        jump! = SwReading(k%) - SwReading(k% - SKSTEPSPAN)
+        IF jump! > Setting.MinSignal AND k% + 3 * SKSTEPSPAN <= Sweep.Count THEN
+            IF SkIsStep%(SwReading(), k%, jump!, Setting.MinSignal) THEN stepped% = -1
+        END IF
+        k% = k% - 1
+    LOOP
+    IF NOT stepped% THEN
+        SwPassedClean% = -1
+        EXIT FUNCTION
+    END IF
+    DIM clean!(1 TO Sweep.Count)
+    FOR k% = 1 TO Sweep.Count
+        clean!(k%) = SwReading(k%)
+    NEXT k%
+    SkRemoveSteps clean!(), 1, Sweep.Count, Setting.MinSignal, steps%
+    lowest! = clean!(1)
+    top! = clean!(1)
+    floorBefore! = clean!(1)
+    FOR k% = 2 TO Sweep.Count
+        IF clean!(k%) < lowest! THEN lowest! = clean!(k%)
+        IF clean!(k%) - lowest! > top! - floorBefore! THEN
+            top! = clean!(k%)
+            floorBefore! = lowest!
+        END IF
+    NEXT k%
+    SwPassedClean% = SkPeakPassed%(top!, floorBefore!, clean!(Sweep.Count), Setting.MinSignal, SWDROPSHARE)
+END FUNCTION
+
 ' The current sweep's peak: the most prominent reading (SkProminentPeak%),
 ' located by SwLocate.  With strict% false, when nothing stands out even
 ' by a faint rise, it is the reading that rose most instead (a climb sweep
@@ -3159,7 +3207,7 @@ FUNCTION SwSweepTo% (az!, el!, radius!, tilt!, sp%, segmentDeg!, stopEarly%)
         END IF
         SwShow "sweeping"
         IF stopEarly% THEN
-            IF SkPeakPassed%(Sweep.Top, Sweep.FloorBefore, Sweep.Latest, Setting.MinSignal, SWDROPSHARE) THEN EXIT FOR
+            IF SwPassedClean% THEN EXIT FOR
         END IF
     NEXT k%
     SwSweepTo% = ROBOK

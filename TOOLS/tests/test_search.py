@@ -227,3 +227,20 @@ def test_a_climb_sweep_that_starts_past_the_peak_is_moved(program):
                    "point": [10.260761739219264, -6.411635538081965, 20.32348441916936]}}),
         program=program)
     assert run.verdict.success, run.verdict.text()
+
+
+def test_a_lamp_switched_on_during_an_elevation_sweep_does_not_end_it(program):
+    """Bright room: the desk lamp comes on just as first light's elevation
+    sweep starts down from above the point.  The lamp is a rise, and the
+    room light then falls as the hand tilts towards the darker table: a
+    rise and a fall that stopped the sweep early, above the point, and the
+    search gave up after three rows.  The early stop now looks at the
+    readings with the lamp's step taken out, so the sweep goes on down to
+    the point."""
+    run = operator_search(load_profile("bright-flicker").with_overrides({
+        "seeds": {"master": 22},
+        "target": {"placement": "explicit",
+                   "point": [15.37920983620324, -8.318094210552411, 8.41431159489958]}}),
+        program=program)
+    assert run.verdict.success, run.verdict.text()
+    assert "to row 2" not in run.transcript
