@@ -58,6 +58,7 @@ DECLARE FUNCTION SwMove% (az!, el!, radius!, tilt!, sp%, sampling%)
 DECLARE FUNCTION SwStandsOut% ()
 DECLARE FUNCTION SwSweepTo% (az!, el!, radius!, tilt!, sp%, segmentDeg!, stopEarly%)
 DECLARE FUNCTION SwTopInside% ()
+DECLARE FUNCTION SwTrendHalfWidth% ()
 DECLARE FUNCTION SwTrendPeak% (az!, el!, least!)
 DECLARE FUNCTION SwTargetFor% (az!, el!, radius!, target AS ANY)
 DECLARE FUNCTION SwTilted% (tilt!, target AS ANY)
@@ -321,7 +322,7 @@ END FUNCTION
 ' there.  found% is false when neither saw the light rise by MINSIGNAL.
 FUNCTION SwFirstLight% (row%, found%, az!, el!)
     DIM status%, lowest!, rowEl!, fromAz!, toAz!, radius!, highEl!, lowEl!, looked%, floorEl!, steps%
-    DIM rise!, seen%
+    DIM rise!, seen%, edge%
     found% = 0
     lowest! = SkLowestElevation!(Setting.Reach, Setting.MinHeight, KINSHOULDERHEIGHT)
     SELECT CASE row%
@@ -375,9 +376,11 @@ FUNCTION SwFirstLight% (row%, found%, az!, el!)
     rise! = Sweep.Top - Sweep.FloorBefore
     seen% = rise! >= Setting.MinSignal / SWFAINTSHARE
     ' In a bright room a rise below SWDRIFTRISE * MINSIGNAL may be the
-    ' room light's drift, so the second look decides; elsewhere it is
-    ' asked only when nothing stood out.
-    IF Sweep.Dark >= SWLOOKDARK AND rise! < SWDRIFTRISE * Setting.MinSignal THEN
+    ' room light's drift, so the second look decides, unless the rise lies
+    ' too near an end of the row for the second look to see it there;
+    ' elsewhere the second look is asked only when nothing stood out.
+    edge% = SwTrendHalfWidth% + SWTRENDSMOOTH
+    IF Sweep.Dark >= SWLOOKDARK AND rise! < SWDRIFTRISE * Setting.MinSignal AND (NOT seen% OR (Sweep.TopAt > edge% AND Sweep.TopAt <= Sweep.Count - edge%)) THEN
         IF SwTrendPeak%(az!, el!, Setting.MinSignal / SWDRIFTFAINT) THEN seen% = -1
     ELSEIF NOT seen% THEN
         seen% = SwTrendPeak%(az!, el!, Setting.MinSignal / SWFAINTSHARE)
@@ -797,6 +800,15 @@ FUNCTION SwSegmentOf% (k%)
     SwSegmentOf% = segNo%
 END FUNCTION
 
+' The readings of the current row that span SWTRENDDEG of azimuth.
+FUNCTION SwTrendHalfWidth% ()
+    DIM perDegree!
+    SwTrendHalfWidth% = 0
+    IF Sweep.Segments = 0 THEN EXIT FUNCTION
+    perDegree! = Sweep.Count / (ABS(SegToAz(Sweep.Segments) - SegFromAz(1)) + .001)
+    SwTrendHalfWidth% = INT(SWTRENDDEG * perDegree!)
+END FUNCTION
+
 ' A second look at a row: in a bright room whose light drifts, a point
 ' far above or below the row is a broad bump of a few counts on a slope
 ' or on the drift's hump.  Finds the bump standing highest above the
@@ -805,12 +817,10 @@ END FUNCTION
 ' it becomes the row's peak, located the way SwPeak does, and the
 ' function is true.
 FUNCTION SwTrendPeak% (az!, el!, least!)
-    DIM k%, height!, perDegree!, halfWidth%
+    DIM k%, height!
     SwTrendPeak% = 0
     IF Sweep.Count = 0 OR Sweep.Segments = 0 THEN EXIT FUNCTION
-    perDegree! = Sweep.Count / (ABS(SegToAz(Sweep.Segments) - SegFromAz(1)) + .001)
-    halfWidth% = INT(SWTRENDDEG * perDegree!)
-    k% = SkDetrendedPeak%(SwReading(), 1, Sweep.Count, halfWidth%, SWTRENDSMOOTH, Setting.MinSignal / 2, height!)
+    k% = SkDetrendedPeak%(SwReading(), 1, Sweep.Count, SwTrendHalfWidth%, SWTRENDSMOOTH, Setting.MinSignal / 2, height!)
     IF height! < least! THEN EXIT FUNCTION
     Sweep.TopAt = k%
     Sweep.Top = SwReading(k%)
