@@ -244,3 +244,17 @@ def test_a_lamp_switched_on_during_an_elevation_sweep_does_not_end_it(program):
         program=program)
     assert run.verdict.success, run.verdict.text()
     assert "to row 2" not in run.transcript
+
+
+def test_a_rise_near_the_end_of_a_bright_row_is_kept(program):
+    """Worn bench, a point at azimuth -74, elevation 5.7: the first row's
+    rise there lies within 25 degrees of the row's start, where the
+    detrended second look has no window.  In a bright room the second
+    look decides a row whose rise drift could have made, but it cannot
+    judge a rise it cannot see; taking its peak elsewhere sent every
+    elevation sweep to the wrong place and the search parked after
+    three rows."""
+    run = operator_search(load_profile("worn").with_overrides({
+        "seeds": {"master": 20, "target": 11000}}), program=program)
+    assert abs(run.verdict.target_azimuth_deg + 74.0) < 0.1
+    assert run.verdict.success, run.verdict.text()
