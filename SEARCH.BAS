@@ -2680,7 +2680,7 @@ END FUNCTION
 ' there.  found% is false when neither saw the light rise by MINSIGNAL.
 FUNCTION SwFirstLight% (row%, found%, az!, el!)
     DIM status%, lowest!, rowEl!, fromAz!, toAz!, radius!, highEl!, lowEl!, looked%, floorEl!, steps%
-    DIM rise!, seen%, edge%
+    DIM rise!, seen%, drift%, edge%
     found% = 0
     lowest! = SkLowestElevation!(Setting.Reach, Setting.MinHeight, KINSHOULDERHEIGHT)
     SELECT CASE row%
@@ -2715,7 +2715,7 @@ FUNCTION SwFirstLight% (row%, found%, az!, el!)
         SwFirstLight% = status%
         EXIT FUNCTION
     END IF
-    IF NOT SkPeakPassed%(Sweep.Top, Sweep.FloorBefore, Sweep.Latest, Setting.MinSignal, SWDROPSHARE) THEN
+    IF NOT SwPassedClean% THEN
         SwShow "first light: azimuth sweep" + STR$(row%)
         SwBegin
         status% = SwSweepTo%(toAz!, rowEl!, Setting.ScanRadius, 0, ROBAUTOSPEED, SWSEGMENTDEG, -1)
@@ -2737,8 +2737,10 @@ FUNCTION SwFirstLight% (row%, found%, az!, el!)
     ' room light's drift, so the second look decides, unless the rise lies
     ' too near an end of the row for the second look to see it there;
     ' elsewhere the second look is asked only when nothing stood out.
+    drift% = Sweep.Dark >= SWLOOKDARK AND rise! < SWDRIFTRISE * Setting.MinSignal
     edge% = SwTrendHalfWidth% + SWTRENDSMOOTH
-    IF Sweep.Dark >= SWLOOKDARK AND rise! < SWDRIFTRISE * Setting.MinSignal AND (NOT seen% OR (Sweep.TopAt > edge% AND Sweep.TopAt <= Sweep.Count - edge%)) THEN
+    IF seen% AND (Sweep.TopAt <= edge% OR Sweep.TopAt > Sweep.Count - edge%) THEN drift% = 0
+    IF drift% THEN
         IF SwTrendPeak%(az!, el!, Setting.MinSignal / SWDRIFTFAINT) THEN seen% = -1
     ELSEIF NOT seen% THEN
         seen% = SwTrendPeak%(az!, el!, Setting.MinSignal / SWFAINTSHARE)
