@@ -20,6 +20,7 @@ DECLARE FUNCTION SkArcSin! (s!)
 DECLARE FUNCTION SkClamp! (x!, lo!, hi!)
 DECLARE FUNCTION SkDetrendedPeak% (values!(), first%, last%, halfWidth%, smooth%, maxStep!, height!)
 DECLARE FUNCTION SkIsStep% (values!(), k%, jump!, minJump!)
+DECLARE SUB SkLargestRise (values!(), first%, last%, top!, floorBefore!)
 DECLARE FUNCTION SkLowestElevation! (reach!, minHeight!, shoulderHeight!)
 DECLARE FUNCTION SkPeakIndex! (values!(), first%, last%, halfWidth%)
 DECLARE FUNCTION SkPeakPassed% (top!, floorBefore!, latest!, minRise!, dropShare!)
@@ -60,6 +61,25 @@ END FUNCTION
 
 ' The elevation (degrees, about the shoulder) below which a point on the
 ' shell of radius reach! would be less than minHeight! above the table.
+' The largest rise of readings first% to last% above an earlier one: the
+' reading top! that stands most above the lowest reading before it,
+' floorBefore! (the first such reading if two rise as much).  A series
+' that only falls has top! = floorBefore! = its first reading.  SwMove%
+' keeps the same figures as a sweep's readings come in.
+SUB SkLargestRise (values!(), first%, last%, top!, floorBefore!)
+    DIM k%, lowest!
+    lowest! = values!(first%)
+    top! = values!(first%)
+    floorBefore! = values!(first%)
+    FOR k% = first% + 1 TO last%
+        IF values!(k%) < lowest! THEN lowest! = values!(k%)
+        IF values!(k%) - lowest! > top! - floorBefore! THEN
+            top! = values!(k%)
+            floorBefore! = lowest!
+        END IF
+    NEXT k%
+END SUB
+
 FUNCTION SkLowestElevation! (reach!, minHeight!, shoulderHeight!)
     SkLowestElevation! = SkArcSin!((minHeight! - shoulderHeight!) / reach!)
 END FUNCTION

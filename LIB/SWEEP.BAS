@@ -64,6 +64,7 @@ DECLARE FUNCTION SwTargetFor% (az!, el!, radius!, target AS ANY)
 DECLARE FUNCTION SwTilted% (tilt!, target AS ANY)
 DECLARE FUNCTION SwTiltLimit! (az!, el!, tilt!)
 DECLARE SUB SwBegin ()
+DECLARE SUB SwCleanPeak (az!, el!)
 DECLARE SUB SwInit (searchStart!, blockReads%, blockSec!, dark!)
 DECLARE SUB SwLocate (az!, el!)
 DECLARE SUB SwPeak (az!, el!, strict%)
@@ -321,7 +322,7 @@ END FUNCTION
 ' above the highest point searched to the lowest the fingertip may go
 ' there.  found% is false when neither saw the light rise by MINSIGNAL.
 FUNCTION SwFirstLight% (row%, found%, az!, el!)
-    DIM status%, lowest!, rowEl!, fromAz!, toAz!, radius!, highEl!, lowEl!, looked%, floorEl!, steps%
+    DIM status%, lowest!, rowEl!, fromAz!, toAz!, radius!, highEl!, lowEl!, looked%, floorEl!
     DIM rise!, seen%, drift%, edge%
     found% = 0
     lowest! = SkLowestElevation!(Setting.Reach, Setting.MinHeight, KINSHOULDERHEIGHT)
@@ -366,13 +367,10 @@ FUNCTION SwFirstLight% (row%, found%, az!, el!)
             EXIT FUNCTION
         END IF
     END IF
-    ' A lamp switched on during the row lifts every later reading: a step,
-    ' whose top would otherwise stand out as much as the LEDs.
-    SkRemoveSteps SwReading(), 1, Sweep.Count, Setting.MinSignal, steps%
     ' A point far above or below the row shows only as a faint rise; the
     ' elevation sweep through it (which must then see MINSIGNAL /
     ' SWELEVSHARE) is cheaper than another row.
-    SwPeak az!, el!, -1
+    SwCleanPeak az!, el!
     rise! = Sweep.Top - Sweep.FloorBefore
     seen% = rise! >= Setting.MinSignal / SWFAINTSHARE
     ' In a bright room a rise below SWDRIFTRISE * MINSIGNAL may be the
@@ -420,8 +418,7 @@ FUNCTION SwFirstLight% (row%, found%, az!, el!)
             SwFirstLight% = status%
             EXIT FUNCTION
         END IF
-        SkRemoveSteps SwReading(), 1, Sweep.Count, Setting.MinSignal, steps%
-        SwPeak az!, el!, -1
+        SwCleanPeak az!, el!
         ' Brightest at the start, the light lies higher than the look said;
         ' no clear rise, the look was misled (room light, a reflection).
         IF Sweep.TopAt <= SWEDGE OR Sweep.Top - Sweep.FloorBefore < Setting.MinSignal / SWELEVSHARE THEN looked% = 0
@@ -438,8 +435,7 @@ FUNCTION SwFirstLight% (row%, found%, az!, el!)
             SwFirstLight% = status%
             EXIT FUNCTION
         END IF
-        SkRemoveSteps SwReading(), 1, Sweep.Count, Setting.MinSignal, steps%
-        SwPeak az!, el!, -1
+        SwCleanPeak az!, el!
     END IF
     ' In a bright room the cell is high on its curve, where the LEDs add
     ' few counts; a half-size rise will do here, since the climb checks it.
@@ -708,7 +704,7 @@ END FUNCTION
 ' that is no peak at all.  Only a step within the rise can matter, so the
 ' readings are cleaned (a copy, by SkRemoveSteps) only if one is there.
 FUNCTION SwPassedClean% ()
-    DIM k%, jump!, stepped%, steps%, lowest!, top!, floorBefore!
+    DIM k%, jump!, stepped%, steps%, top!, floorBefore!
     SwPassedClean% = 0
     IF NOT SkPeakPassed%(Sweep.Top, Sweep.FloorBefore, Sweep.Latest, Setting.MinSignal, SWDROPSHARE) THEN EXIT FUNCTION
     ' Back from the top to the lowest reading before it.
@@ -730,18 +726,19 @@ FUNCTION SwPassedClean% ()
         clean!(k%) = SwReading(k%)
     NEXT k%
     SkRemoveSteps clean!(), 1, Sweep.Count, Setting.MinSignal, steps%
-    lowest! = clean!(1)
-    top! = clean!(1)
-    floorBefore! = clean!(1)
-    FOR k% = 2 TO Sweep.Count
-        IF clean!(k%) < lowest! THEN lowest! = clean!(k%)
-        IF clean!(k%) - lowest! > top! - floorBefore! THEN
-            top! = clean!(k%)
-            floorBefore! = lowest!
-        END IF
-    NEXT k%
+    SkLargestRise clean!(), 1, Sweep.Count, top!, floorBefore!
     SwPassedClean% = SkPeakPassed%(top!, floorBefore!, clean!(Sweep.Count), Setting.MinSignal, SWDROPSHARE)
 END FUNCTION
+
+' A first-light sweep's peak: its steps of room light taken out of its
+' readings (a lamp switched on during it lifts every later reading, and
+' the step's top would otherwise stand out as much as the LEDs), then
+' its most prominent reading (SwPeak).
+SUB SwCleanPeak (az!, el!)
+    DIM steps%
+    SkRemoveSteps SwReading(), 1, Sweep.Count, Setting.MinSignal, steps%
+    SwPeak az!, el!, -1
+END SUB
 
 ' The current sweep's peak: the most prominent reading (SkProminentPeak%),
 ' located by SwLocate.  With strict% false, when nothing stands out even

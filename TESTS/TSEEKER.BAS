@@ -26,6 +26,7 @@ DECLARE FUNCTION SkArcSin! (s!)
 DECLARE FUNCTION SkClamp! (x!, lo!, hi!)
 DECLARE FUNCTION SkDetrendedPeak% (values!(), first%, last%, halfWidth%, smooth%, maxStep!, height!)
 DECLARE FUNCTION SkIsStep% (values!(), k%, jump!, minJump!)
+DECLARE SUB SkLargestRise (values!(), first%, last%, top!, floorBefore!)
 DECLARE FUNCTION SkLowestElevation! (reach!, minHeight!, shoulderHeight!)
 DECLARE FUNCTION SkPeakIndex! (values!(), first%, last%, halfWidth%)
 DECLARE FUNCTION SkPeakPassed% (top!, floorBefore!, latest!, minRise!, dropShare!)
@@ -60,6 +61,7 @@ DECLARE SUB TestSummary ()
 
 DECLARE SUB TestAngles ()
 DECLARE SUB TestDetrendedPeak ()
+DECLARE SUB TestLargestRise ()
 DECLARE SUB TestPeakIndex ()
 DECLARE SUB TestPeakPassed ()
 DECLARE SUB TestProminentPeak ()
@@ -88,6 +90,7 @@ TestAngles
 TestSmoothed
 TestPeakIndex
 TestPeakPassed
+TestLargestRise
 TestProminentPeak
 TestDetrendedPeak
 TestRemoveSteps
@@ -120,6 +123,25 @@ END FUNCTION
 
 ' The elevation (degrees, about the shoulder) below which a point on the
 ' shell of radius reach! would be less than minHeight! above the table.
+' The largest rise of readings first% to last% above an earlier one: the
+' reading top! that stands most above the lowest reading before it,
+' floorBefore! (the first such reading if two rise as much).  A series
+' that only falls has top! = floorBefore! = its first reading.  SwMove%
+' keeps the same figures as a sweep's readings come in.
+SUB SkLargestRise (values!(), first%, last%, top!, floorBefore!)
+    DIM k%, lowest!
+    lowest! = values!(first%)
+    top! = values!(first%)
+    floorBefore! = values!(first%)
+    FOR k% = first% + 1 TO last%
+        IF values!(k%) < lowest! THEN lowest! = values!(k%)
+        IF values!(k%) - lowest! > top! - floorBefore! THEN
+            top! = values!(k%)
+            floorBefore! = lowest!
+        END IF
+    NEXT k%
+END SUB
+
 FUNCTION SkLowestElevation! (reach!, minHeight!, shoulderHeight!)
     SkLowestElevation! = SkArcSin!((minHeight! - shoulderHeight!) / reach!)
 END FUNCTION
@@ -402,6 +424,23 @@ SUB TestSummary
     SYSTEM
 END SUB
 '==== TESTS/SRC/TSEEKER.BAS: SUBs and FUNCTIONs ====
+
+' The largest rise above an earlier reading, as a sweep's early stop
+' measures it.
+SUB TestLargestRise
+    DIM v!(1 TO 6), top!, floorBefore!
+    ' 5 3 8 1 6 2: 3 -> 8 and 1 -> 6 both rise by 5; the first is kept.
+    v!(1) = 5: v!(2) = 3: v!(3) = 8: v!(4) = 1: v!(5) = 6: v!(6) = 2
+    SkLargestRise v!(), 1, 6, top!, floorBefore!
+    Check (top! = 8 AND floorBefore! = 3), "the first of two equal rises: got" + STR$(top!) + STR$(floorBefore!)
+    ' From reading 4 on (1 6 2) the rise is 1 -> 6.
+    SkLargestRise v!(), 4, 6, top!, floorBefore!
+    Check (top! = 6 AND floorBefore! = 1), "a rise within readings 4 to 6: got" + STR$(top!) + STR$(floorBefore!)
+    ' 9 7 4 only falls: no rise, both at the first reading.
+    v!(1) = 9: v!(2) = 7: v!(3) = 4
+    SkLargestRise v!(), 1, 3, top!, floorBefore!
+    Check (top! = 9 AND floorBefore! = 9), "a falling series has no rise: got" + STR$(top!) + STR$(floorBefore!)
+END SUB
 
 ' The arcsine, clamping, and the lowest elevation of the search region.
 SUB TestAngles

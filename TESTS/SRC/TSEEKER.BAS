@@ -9,6 +9,7 @@
 
 DECLARE SUB TestAngles ()
 DECLARE SUB TestDetrendedPeak ()
+DECLARE SUB TestLargestRise ()
 DECLARE SUB TestPeakIndex ()
 DECLARE SUB TestPeakPassed ()
 DECLARE SUB TestProminentPeak ()
@@ -24,12 +25,30 @@ TestAngles
 TestSmoothed
 TestPeakIndex
 TestPeakPassed
+TestLargestRise
 TestProminentPeak
 TestDetrendedPeak
 TestRemoveSteps
 TestReadingFraction
 TestSight
 TestSummary
+
+' The largest rise above an earlier reading, as a sweep's early stop
+' measures it.
+SUB TestLargestRise
+    DIM v!(1 TO 6), top!, floorBefore!
+    ' 5 3 8 1 6 2: 3 -> 8 and 1 -> 6 both rise by 5; the first is kept.
+    v!(1) = 5: v!(2) = 3: v!(3) = 8: v!(4) = 1: v!(5) = 6: v!(6) = 2
+    SkLargestRise v!(), 1, 6, top!, floorBefore!
+    Check (top! = 8 AND floorBefore! = 3), "the first of two equal rises: got" + STR$(top!) + STR$(floorBefore!)
+    ' From reading 4 on (1 6 2) the rise is 1 -> 6.
+    SkLargestRise v!(), 4, 6, top!, floorBefore!
+    Check (top! = 6 AND floorBefore! = 1), "a rise within readings 4 to 6: got" + STR$(top!) + STR$(floorBefore!)
+    ' 9 7 4 only falls: no rise, both at the first reading.
+    v!(1) = 9: v!(2) = 7: v!(3) = 4
+    SkLargestRise v!(), 1, 3, top!, floorBefore!
+    Check (top! = 9 AND floorBefore! = 9), "a falling series has no rise: got" + STR$(top!) + STR$(floorBefore!)
+END SUB
 
 ' The arcsine, clamping, and the lowest elevation of the search region.
 SUB TestAngles

@@ -46,6 +46,15 @@ def scenario(overrides: dict):
     return base.with_overrides(merged)
 
 
+def search_at(program, profile: str, seed: int, point, **sections):
+    """SEARCH.BAS run as the lab runs it on ``profile`` with master seed
+    ``seed``, the point placed at ``point``, and any other scenario tables
+    overridden (``leds={...}``)."""
+    overrides = {"seeds": {"master": seed}, "target": {"placement": "explicit", "point": list(point)}}
+    overrides.update(sections)
+    return operator_search(load_profile(profile).with_overrides(overrides), program=program)
+
+
 @pytest.mark.parametrize("azimuth, elevation", [(-30.0, 15.0), (55.0, 40.0)])
 def test_finds_points_on_the_nominal_bench(program, azimuth, elevation):
     run = run_on_bench(program, scenario({"target": {"placement": "explicit",
@@ -100,9 +109,7 @@ def test_on_a_slack_arm_every_joint_ends_its_positive_way(program):
     way too, so the registers, and the coordinates shown, keep the slack
     out: only the start offset and cable slip are left (README section 3,
     "Backlash").  Run as the lab runs it, with SEARCH.CFG's LOADOZ = 8."""
-    run = operator_search(load_profile("slip-balk").with_overrides({
-        "seeds": {"master": 4},
-        "target": {"placement": "explicit", "point": shell_point(-20.0, 18.8)}}), program=program)
+    run = search_at(program, "slip-balk", 4, shell_point(-20.0, 18.8))
     assert run.verdict.success, run.verdict.text()
     arm = run.bench.robot.arm
     assert arm._direction[:5] == [1, 1, 1, 1, 1]
@@ -168,9 +175,7 @@ def test_a_lamp_switched_on_during_the_first_row_is_not_taken_for_the_leds(progr
     and the search spent all three rows elsewhere and gave up.  With the
     step taken out of the row (SEEKER.SkRemoveSteps) the bump is the peak
     and the first row's elevation sweep finds the point."""
-    run = operator_search(load_profile("worn").with_overrides({
-        "seeds": {"master": 23},
-        "target": {"placement": "explicit", "point": [8.4273, -15.3338, 8.0025]}}), program=program)
+    run = search_at(program, "worn", 23, [8.4273, -15.3338, 8.0025])
     assert run.verdict.success, run.verdict.text()
     assert "to row 2" not in run.transcript
 
@@ -193,9 +198,8 @@ def test_uneven_leds_and_a_dead_one_do_not_pull_the_hand_off_the_point(program):
     LEDs 2 and 4; each pair lies on a line through the point across its
     sweep, so the peak is on the point however the two differ (a pair with
     a dead LED is one LED on that line)."""
-    run = operator_search(load_profile("nominal").with_overrides({
-        "seeds": {"master": 2}, "leds": {"intensity_spread": 0.3, "dead": [3]},
-        "target": {"placement": "explicit", "point": shell_point(-40.0, 5.0)}}), program=program)
+    run = search_at(program, "nominal", 2, shell_point(-40.0, 5.0),
+                    leds={"intensity_spread": 0.3, "dead": [3]})
     assert run.verdict.success, run.verdict.text()
     assert run.verdict.hand_error_in < 0.1
     patterns = _led_patterns(run)
@@ -206,9 +210,7 @@ def test_a_pair_that_shows_no_light_gets_its_sweep_again_with_all_leds(program):
     """With LEDs 1 and 3 both dead the last azimuth sweep sees only the
     room: it is repeated with all four lit, and the search still ends on
     the point."""
-    run = operator_search(load_profile("nominal").with_overrides({
-        "seeds": {"master": 1}, "leds": {"dead": [1, 3]},
-        "target": {"placement": "explicit", "point": shell_point(20.0, 18.8)}}), program=program)
+    run = search_at(program, "nominal", 1, shell_point(20.0, 18.8), leds={"dead": [1, 3]})
     assert run.verdict.success, run.verdict.text()
     patterns = _led_patterns(run)
     assert patterns[patterns.index(160):patterns.index(160) + 3] == [160, 240, 80], patterns
@@ -221,11 +223,7 @@ def test_a_climb_sweep_that_starts_past_the_peak_is_moved(program):
     inside, and the search ended 1.3 in from the point.  A top must also
     stand 10 counts above the sweep's first and last readings; the sweep
     is then moved towards its start and finds the point."""
-    run = operator_search(load_profile("worn").with_overrides({
-        "seeds": {"master": 12},
-        "target": {"placement": "explicit",
-                   "point": [10.260761739219264, -6.411635538081965, 20.32348441916936]}}),
-        program=program)
+    run = search_at(program, "worn", 12, [10.260761739219264, -6.411635538081965, 20.32348441916936])
     assert run.verdict.success, run.verdict.text()
 
 
@@ -237,11 +235,7 @@ def test_a_lamp_switched_on_during_an_elevation_sweep_does_not_end_it(program):
     search gave up after three rows.  The early stop now looks at the
     readings with the lamp's step taken out, so the sweep goes on down to
     the point."""
-    run = operator_search(load_profile("bright-flicker").with_overrides({
-        "seeds": {"master": 22},
-        "target": {"placement": "explicit",
-                   "point": [15.37920983620324, -8.318094210552411, 8.41431159489958]}}),
-        program=program)
+    run = search_at(program, "bright-flicker", 22, [15.37920983620324, -8.318094210552411, 8.41431159489958])
     assert run.verdict.success, run.verdict.text()
     assert "to row 2" not in run.transcript
 
