@@ -805,6 +805,11 @@ CONST SWFULLSCALE = 4095
 CONST SWBASEMAX = 88
 CONST SWELEVMIN = -25
 CONST SWELEVMARGIN = 5
+' The highest row is there for points near ELMAX.  Their bump on the first
+' climb shell is about 7 degrees wide at half height, so a sweep starting
+' only SWELEVMARGIN above ELMAX would show hardly a rise before its top:
+' after that row the elevation sweep starts SWHIGHMARGIN above ELMAX.
+CONST SWHIGHMARGIN = 10
 
 TYPE SweepRecord
     Az AS SINGLE
@@ -2701,8 +2706,9 @@ END FUNCTION
 ' there.  found% is false when neither saw the light rise by MINSIGNAL.
 FUNCTION SwFirstLight% (row%, found%, az!, el!)
     DIM status%, lowest!, rowEl!, fromAz!, toAz!, radius!, highEl!, lowEl!, looked%, floorEl!
-    DIM rise!, seen%, drift%, edge%
+    DIM rise!, seen%, drift%, edge%, margin!
     found% = 0
+    margin! = SWELEVMARGIN
     lowest! = SkLowestElevation!(Setting.Reach, Setting.MinHeight, KINSHOULDERHEIGHT)
     SELECT CASE row%
         CASE 1
@@ -2711,6 +2717,7 @@ FUNCTION SwFirstLight% (row%, found%, az!, el!)
             rowEl! = SWROWLOW
         CASE ELSE
             rowEl! = SWROWHIGH
+            margin! = SWHIGHMARGIN
     END SELECT
     IF rowEl! > Setting.ElMax THEN rowEl! = Setting.ElMax
     IF rowEl! < lowest! THEN rowEl! = lowest!
@@ -2802,7 +2809,7 @@ FUNCTION SwFirstLight% (row%, found%, az!, el!)
         IF Sweep.TopAt <= SWEDGE OR Sweep.Top - Sweep.FloorBefore < Setting.MinSignal / SWELEVSHARE THEN looked% = 0
     END IF
     IF NOT looked% THEN
-        status% = SwGoTo%(az!, Setting.ElMax + SWELEVMARGIN, radius!)
+        status% = SwGoTo%(az!, Setting.ElMax + margin!, radius!)
         IF status% <> ROBOK THEN
             SwFirstLight% = status%
             EXIT FUNCTION

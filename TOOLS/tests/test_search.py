@@ -252,3 +252,17 @@ def test_a_rise_near_the_end_of_a_bright_row_is_kept(program):
         "seeds": {"master": 20, "target": 11000}}), program=program)
     assert abs(run.verdict.target_azimuth_deg + 74.0) < 0.1
     assert run.verdict.success, run.verdict.text()
+
+
+def test_a_point_near_the_top_corner_found_by_the_high_row(program):
+    """Bright room, a point at azimuth 78.9, elevation 58.6: only the
+    third, highest row sees it.  Its elevation sweep used to start 5
+    degrees above ELMAX, within the bump's half width, so the light
+    showed barely a rise (14 counts, under the 20 needed) before falling
+    with the room light, and the search parked with "no light found".
+    After the high row the sweep starts 10 degrees above ELMAX."""
+    run = operator_search(load_profile("bright-flicker").with_overrides({
+        "seeds": {"master": 23, "target": 11003}}), program=program)
+    assert abs(run.verdict.target_elevation_deg - 58.6) < 0.1
+    assert "to row 3" in run.transcript
+    assert run.verdict.success, run.verdict.text()
