@@ -751,15 +751,29 @@ END SUB
 ' located by SwLocate.  With strict% false, when nothing stands out even
 ' by a faint rise, it is the reading that rose most instead (a climb sweep
 ' whose peak lies beyond its end rises to the end, and must be moved that
-' way).  Top, TopAt and FloorBefore are set to the one taken.
+' way), or, when no reading stands MINSIGNAL / SWFAINTSHARE above the
+' first, the first: the sweep began at or past the peak and falls from its
+' start (the arm starts slowly, so its top may be a few readings in), and
+' must be moved back, not towards a blip of noise further on.  Top, TopAt
+' and FloorBefore are set to the one taken.
 SUB SwPeak (az!, el!, strict%)
-    DIM k%, prominence!
+    DIM k%, prominence!, highest!
     IF Sweep.Count = 0 THEN EXIT SUB
     k% = SkProminentPeak%(SwReading(), 1, Sweep.Count, prominence!)
     IF strict% OR prominence! >= Setting.MinSignal / SWFAINTSHARE THEN
         Sweep.TopAt = k%
         Sweep.Top = SwReading(k%)
         Sweep.FloorBefore = Sweep.Top - prominence!
+    ELSE
+        highest! = SwReading(1)
+        FOR k% = 2 TO Sweep.Count
+            IF SwReading(k%) > highest! THEN highest! = SwReading(k%)
+        NEXT k%
+        IF highest! - SwReading(1) < Setting.MinSignal / SWFAINTSHARE THEN
+            Sweep.TopAt = 1
+            Sweep.Top = SwReading(1)
+            Sweep.FloorBefore = Sweep.Top
+        END IF
     END IF
     SwLocate az!, el!
 END SUB

@@ -266,3 +266,17 @@ def test_a_point_near_the_top_corner_found_by_the_high_row(program):
     assert abs(run.verdict.target_elevation_deg - 58.6) < 0.1
     assert "to row 3" in run.transcript
     assert run.verdict.success, run.verdict.text()
+
+
+def test_a_climb_sweep_that_falls_from_its_start_is_moved_back(program):
+    """Worn bench, a point at azimuth 53.3, elevation -8.7: first light's
+    estimate was 12 degrees too far, so the first climb sweep started on
+    the peak and only fell.  Nothing stood out, and the sweep was moved
+    to its largest rise, a blip of noise near its far end: further away.
+    After two such moves the search took the point for a false light and
+    went on with a second row (70 s).  A sweep whose readings never rise
+    above its first is now moved back to its start, and the first shell
+    confirms the light."""
+    run = search_at(program, "worn", 17, [10.330035373911723, 13.875645549647638, 5.032958301371843])
+    assert run.verdict.success, run.verdict.text()
+    assert "to row 2" not in run.transcript
