@@ -90,6 +90,7 @@ DECLARE FUNCTION SkReadingFraction! (k%, n%, blockSec!, leadSec!, tailSec!)
 DECLARE SUB SkRemoveSteps (values!(), first%, last%, minJump!, steps%)
 DECLARE FUNCTION SkSightElevation! (across!, up!, pitch!, reach!)
 DECLARE FUNCTION SkSmoothed! (values!(), first%, last%, k%, halfWidth%)
+DECLARE FUNCTION SkSplitShare! (baseSteps&, otherSteps&, slowRate!, fastRate!, extraSec!)
 '==== LIB/SERLINE.BAS: heading and DECLAREs ====
 ' SERLINE.BAS - time-outs that survive midnight, and CR-terminated replies
 ' read from a COM port without ever blocking.
@@ -317,6 +318,7 @@ DECLARE FUNCTION SwMessage$ ()
 DECLARE FUNCTION SwPassedClean% ()
 DECLARE FUNCTION SwSegmentOf% (k%)
 DECLARE FUNCTION SwMove% (az!, el!, radius!, tilt!, sp%, sampling%)
+DECLARE FUNCTION SwOtherSteps& (moveSteps AS ANY)
 DECLARE FUNCTION SwStandsOut% ()
 DECLARE FUNCTION SwSweepTo% (az!, el!, radius!, tilt!, sp%, segmentDeg!, stopEarly%)
 DECLARE FUNCTION SwTopInside% ()
@@ -794,6 +796,9 @@ CONST SWBITSPERCHAR = 10
 CONST SWBAUD = 9600
 CONST SWPARSESEC = .002
 CONST SWACKCHARS = 2
+' A move split in two (SwMove%, SkSplitShare!) costs this much more: the
+' second command, its acknowledgment and the arm's start.
+CONST SWSPLITSEC = .2
 ' The final approach: the last move comes from this much lower azimuth
 ' and higher elevation (degrees), the way the sweeps moved; enough for
 ' every joint to take up its gear slack (the wrist: 13 half-steps).
@@ -1243,8 +1248,6 @@ FUNCTION SkClamp! (x!, lo!, hi!)
     END IF
 END FUNCTION
 
-' The elevation (degrees, about the shoulder) below which a point on the
-' shell of radius reach! would be less than minHeight! above the table.
 ' The largest rise of readings first% to last% above an earlier one: the
 ' reading top! that stands most above the lowest reading before it,
 ' floorBefore! (the first such reading if two rise as much).  A series
@@ -1264,6 +1267,8 @@ SUB SkLargestRise (values!(), first%, last%, top!, floorBefore!)
     NEXT k%
 END SUB
 
+' The elevation (degrees, about the shoulder) below which a point on the
+' shell of radius reach! would be less than minHeight! above the table.
 FUNCTION SkLowestElevation! (reach!, minHeight!, shoulderHeight!)
     SkLowestElevation! = SkArcSin!((minHeight! - shoulderHeight!) / reach!)
 END FUNCTION
@@ -1517,6 +1522,25 @@ FUNCTION SkSmoothed! (values!(), first%, last%, k%, halfWidth%)
         total! = total! + values!(j%)
     NEXT j%
     SkSmoothed! = total! / (hi% - lo% + 1)
+END FUNCTION
+
+' A move whose base turns baseSteps& half-steps while the other joints
+' move at most otherSteps&.  One @STEP runs every motor at one rate, the
+' slowest joint's no-slip rate slowRate! (half-steps/s): with a load in
+' the hand a lift is slow, and the base then turns slowly all the way.
+' Two @STEPs, base and lift together until the lift is done and then the
+' base alone at fastRate!, take otherSteps& / slowRate! + the rest /
+' fastRate! + extraSec! (the second command and its start).  Returns the
+' share of the base's turn for the first @STEP, otherSteps& / baseSteps&,
+' when two are quicker, else 1 (one @STEP; also when nothing but the base
+' moves, whose own rate is then the move's).
+FUNCTION SkSplitShare! (baseSteps&, otherSteps&, slowRate!, fastRate!, extraSec!)
+    DIM oneSec!, twoSec!
+    SkSplitShare! = 1
+    IF baseSteps& <= otherSteps& OR otherSteps& <= 0 OR slowRate! <= 0 OR fastRate! <= slowRate! THEN EXIT FUNCTION
+    oneSec! = baseSteps& / slowRate!
+    twoSec! = otherSteps& / slowRate! + (baseSteps& - otherSteps&) / fastRate! + extraSec!
+    IF twoSec! < oneSec! THEN SkSplitShare! = otherSteps& / baseSteps&
 END FUNCTION
 '==== LIB/SERLINE.BAS: SUBs and FUNCTIONs ====
 
@@ -2991,10 +3015,11 @@ END FUNCTION
 ' (SwTilted%; 0 along the radius), at speed code sp% (or the fastest
 ' safe speed, ROBAUTOSPEED; never faster than that).  With sampling% the
 ' converter is read while the arm moves and the move becomes the next
-' segment of the current sweep.
+' segment of the current sweep (or two segments, when a loaded arm's slow
+' lift and long base turn are quicker as two @STEPs).
 FUNCTION SwMove% (az!, el!, radius!, tilt!, sp%, sampling%)
-    DIM target AS StepRecord, moveSteps AS StepRecord
-    DIM status%, readStatus%, speed%, safe%, segNo%, value!, started!, seconds!, blocks%
+    DIM target AS StepRecord, moveSteps AS StepRecord, baseOnly AS StepRecord
+    DIM status%, readStatus%, speed%, safe%, segNo%, value!, started!, seconds!, blocks%, share!
     status% = SwTargetFor%(az!, el!, radius!, target)
     IF status% = ROBOK AND tilt! <> 0 THEN status% = SwTilted%(tilt!, target)
     IF status% <> ROBOK THEN
@@ -3010,6 +3035,19 @@ FUNCTION SwMove% (az!, el!, radius!, tilt!, sp%, sampling%)
     safe% = RobSafeSpeed%(moveSteps)
     speed% = safe%
     IF sp% <> ROBAUTOSPEED AND sp% < safe% THEN speed% = sp%
+    ' With a load in the hand a lift is slow, and one @STEP would turn the
+    ' base at the lift's speed all the way: base and lift go together until
+    ' the lift is done, then the base alone at its own speed.
+    IF sp% = ROBAUTOSPEED AND moveSteps.J1 <> 0 AND (moveSteps.J2 <> 0 OR moveSteps.J3 <> 0) THEN
+        baseOnly.J1 = moveSteps.J1
+        share! = SkSplitShare!(ABS(moveSteps.J1), SwOtherSteps&(moveSteps), RobStepRate!(safe%), RobStepRate!(RobSafeSpeed%(baseOnly)), SWSPLITSEC)
+        IF share! < 1 THEN
+            status% = SwMove%(Sweep.Az + share! * (az! - Sweep.Az), el!, radius!, tilt!, sp%, sampling%)
+            IF status% = ROBOK THEN status% = SwMove%(az!, el!, radius!, tilt!, sp%, sampling%)
+            SwMove% = status%
+            EXIT FUNCTION
+        END IF
+    END IF
 
     IF sampling% AND Sweep.Segments < SWMAXSEGMENTS THEN
         Sweep.Segments = Sweep.Segments + 1
@@ -3080,6 +3118,17 @@ FUNCTION SwMove% (az!, el!, radius!, tilt!, sp%, sampling%)
         END IF
     END IF
     SwMove% = ROBOK
+END FUNCTION
+
+' The most half-steps any joint but the base makes in moveSteps.
+FUNCTION SwOtherSteps& (moveSteps AS StepRecord)
+    DIM most&
+    most& = ABS(moveSteps.J2)
+    IF ABS(moveSteps.J3) > most& THEN most& = ABS(moveSteps.J3)
+    IF ABS(moveSteps.J4) > most& THEN most& = ABS(moveSteps.J4)
+    IF ABS(moveSteps.J5) > most& THEN most& = ABS(moveSteps.J5)
+    IF ABS(moveSteps.J6) > most& THEN most& = ABS(moveSteps.J6)
+    SwOtherSteps& = most&
 END FUNCTION
 
 ' True when the current sweep has passed its peak (SkPeakPassed%, on the

@@ -29,6 +29,7 @@ DECLARE FUNCTION SkReadingFraction! (k%, n%, blockSec!, leadSec!, tailSec!)
 DECLARE SUB SkRemoveSteps (values!(), first%, last%, minJump!, steps%)
 DECLARE FUNCTION SkSightElevation! (across!, up!, pitch!, reach!)
 DECLARE FUNCTION SkSmoothed! (values!(), first%, last%, k%, halfWidth%)
+DECLARE FUNCTION SkSplitShare! (baseSteps&, otherSteps&, slowRate!, fastRate!, extraSec!)
 
 CONST SKPI = 3.141592653589793#
 ' Readings apart that SkDetrendedPeak% and SkRemoveSteps compare when
@@ -59,8 +60,6 @@ FUNCTION SkClamp! (x!, lo!, hi!)
     END IF
 END FUNCTION
 
-' The elevation (degrees, about the shoulder) below which a point on the
-' shell of radius reach! would be less than minHeight! above the table.
 ' The largest rise of readings first% to last% above an earlier one: the
 ' reading top! that stands most above the lowest reading before it,
 ' floorBefore! (the first such reading if two rise as much).  A series
@@ -80,6 +79,8 @@ SUB SkLargestRise (values!(), first%, last%, top!, floorBefore!)
     NEXT k%
 END SUB
 
+' The elevation (degrees, about the shoulder) below which a point on the
+' shell of radius reach! would be less than minHeight! above the table.
 FUNCTION SkLowestElevation! (reach!, minHeight!, shoulderHeight!)
     SkLowestElevation! = SkArcSin!((minHeight! - shoulderHeight!) / reach!)
 END FUNCTION
@@ -333,4 +334,23 @@ FUNCTION SkSmoothed! (values!(), first%, last%, k%, halfWidth%)
         total! = total! + values!(j%)
     NEXT j%
     SkSmoothed! = total! / (hi% - lo% + 1)
+END FUNCTION
+
+' A move whose base turns baseSteps& half-steps while the other joints
+' move at most otherSteps&.  One @STEP runs every motor at one rate, the
+' slowest joint's no-slip rate slowRate! (half-steps/s): with a load in
+' the hand a lift is slow, and the base then turns slowly all the way.
+' Two @STEPs, base and lift together until the lift is done and then the
+' base alone at fastRate!, take otherSteps& / slowRate! + the rest /
+' fastRate! + extraSec! (the second command and its start).  Returns the
+' share of the base's turn for the first @STEP, otherSteps& / baseSteps&,
+' when two are quicker, else 1 (one @STEP; also when nothing but the base
+' moves, whose own rate is then the move's).
+FUNCTION SkSplitShare! (baseSteps&, otherSteps&, slowRate!, fastRate!, extraSec!)
+    DIM oneSec!, twoSec!
+    SkSplitShare! = 1
+    IF baseSteps& <= otherSteps& OR otherSteps& <= 0 OR slowRate! <= 0 OR fastRate! <= slowRate! THEN EXIT FUNCTION
+    oneSec! = baseSteps& / slowRate!
+    twoSec! = otherSteps& / slowRate! + (baseSteps& - otherSteps&) / fastRate! + extraSec!
+    IF twoSec! < oneSec! THEN SkSplitShare! = otherSteps& / baseSteps&
 END FUNCTION

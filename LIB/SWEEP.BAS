@@ -55,6 +55,7 @@ DECLARE FUNCTION SwMessage$ ()
 DECLARE FUNCTION SwPassedClean% ()
 DECLARE FUNCTION SwSegmentOf% (k%)
 DECLARE FUNCTION SwMove% (az!, el!, radius!, tilt!, sp%, sampling%)
+DECLARE FUNCTION SwOtherSteps& (moveSteps AS ANY)
 DECLARE FUNCTION SwStandsOut% ()
 DECLARE FUNCTION SwSweepTo% (az!, el!, radius!, tilt!, sp%, segmentDeg!, stopEarly%)
 DECLARE FUNCTION SwTopInside% ()
@@ -148,6 +149,9 @@ CONST SWBITSPERCHAR = 10
 CONST SWBAUD = 9600
 CONST SWPARSESEC = .002
 CONST SWACKCHARS = 2
+' A move split in two (SwMove%, SkSplitShare!) costs this much more: the
+' second command, its acknowledgment and the arm's start.
+CONST SWSPLITSEC = .2
 ' The final approach: the last move comes from this much lower azimuth
 ' and higher elevation (degrees), the way the sweeps moved; enough for
 ' every joint to take up its gear slack (the wrist: 13 half-steps).
@@ -613,10 +617,11 @@ END FUNCTION
 ' (SwTilted%; 0 along the radius), at speed code sp% (or the fastest
 ' safe speed, ROBAUTOSPEED; never faster than that).  With sampling% the
 ' converter is read while the arm moves and the move becomes the next
-' segment of the current sweep.
+' segment of the current sweep (or two segments, when a loaded arm's slow
+' lift and long base turn are quicker as two @STEPs).
 FUNCTION SwMove% (az!, el!, radius!, tilt!, sp%, sampling%)
-    DIM target AS StepRecord, moveSteps AS StepRecord
-    DIM status%, readStatus%, speed%, safe%, segNo%, value!, started!, seconds!, blocks%
+    DIM target AS StepRecord, moveSteps AS StepRecord, baseOnly AS StepRecord
+    DIM status%, readStatus%, speed%, safe%, segNo%, value!, started!, seconds!, blocks%, share!
     status% = SwTargetFor%(az!, el!, radius!, target)
     IF status% = ROBOK AND tilt! <> 0 THEN status% = SwTilted%(tilt!, target)
     IF status% <> ROBOK THEN
@@ -632,6 +637,19 @@ FUNCTION SwMove% (az!, el!, radius!, tilt!, sp%, sampling%)
     safe% = RobSafeSpeed%(moveSteps)
     speed% = safe%
     IF sp% <> ROBAUTOSPEED AND sp% < safe% THEN speed% = sp%
+    ' With a load in the hand a lift is slow, and one @STEP would turn the
+    ' base at the lift's speed all the way: base and lift go together until
+    ' the lift is done, then the base alone at its own speed.
+    IF sp% = ROBAUTOSPEED AND moveSteps.J1 <> 0 AND (moveSteps.J2 <> 0 OR moveSteps.J3 <> 0) THEN
+        baseOnly.J1 = moveSteps.J1
+        share! = SkSplitShare!(ABS(moveSteps.J1), SwOtherSteps&(moveSteps), RobStepRate!(safe%), RobStepRate!(RobSafeSpeed%(baseOnly)), SWSPLITSEC)
+        IF share! < 1 THEN
+            status% = SwMove%(Sweep.Az + share! * (az! - Sweep.Az), el!, radius!, tilt!, sp%, sampling%)
+            IF status% = ROBOK THEN status% = SwMove%(az!, el!, radius!, tilt!, sp%, sampling%)
+            SwMove% = status%
+            EXIT FUNCTION
+        END IF
+    END IF
 
     IF sampling% AND Sweep.Segments < SWMAXSEGMENTS THEN
         Sweep.Segments = Sweep.Segments + 1
@@ -702,6 +720,17 @@ FUNCTION SwMove% (az!, el!, radius!, tilt!, sp%, sampling%)
         END IF
     END IF
     SwMove% = ROBOK
+END FUNCTION
+
+' The most half-steps any joint but the base makes in moveSteps.
+FUNCTION SwOtherSteps& (moveSteps AS StepRecord)
+    DIM most&
+    most& = ABS(moveSteps.J2)
+    IF ABS(moveSteps.J3) > most& THEN most& = ABS(moveSteps.J3)
+    IF ABS(moveSteps.J4) > most& THEN most& = ABS(moveSteps.J4)
+    IF ABS(moveSteps.J5) > most& THEN most& = ABS(moveSteps.J5)
+    IF ABS(moveSteps.J6) > most& THEN most& = ABS(moveSteps.J6)
+    SwOtherSteps& = most&
 END FUNCTION
 
 ' True when the current sweep has passed its peak (SkPeakPassed%, on the

@@ -35,6 +35,7 @@ DECLARE FUNCTION SkReadingFraction! (k%, n%, blockSec!, leadSec!, tailSec!)
 DECLARE SUB SkRemoveSteps (values!(), first%, last%, minJump!, steps%)
 DECLARE FUNCTION SkSightElevation! (across!, up!, pitch!, reach!)
 DECLARE FUNCTION SkSmoothed! (values!(), first%, last%, k%, halfWidth%)
+DECLARE FUNCTION SkSplitShare! (baseSteps&, otherSteps&, slowRate!, fastRate!, extraSec!)
 '==== LIB/TESTKIT.BAS: heading and DECLAREs ====
 ' TESTKIT.BAS - the checks and the summary line shared by the BASIC unit
 ' tests in TESTS/ (SEARCH.BAS does not use it).
@@ -69,6 +70,7 @@ DECLARE SUB TestReadingFraction ()
 DECLARE SUB TestRemoveSteps ()
 DECLARE SUB TestSight ()
 DECLARE SUB TestSmoothed ()
+DECLARE SUB TestSplitShare ()
 '==== LIB/SEEKER.BAS: module-level code ====
 
 CONST SKPI = 3.141592653589793#
@@ -96,6 +98,7 @@ TestDetrendedPeak
 TestRemoveSteps
 TestReadingFraction
 TestSight
+TestSplitShare
 TestSummary
 '==== LIB/SEEKER.BAS: SUBs and FUNCTIONs ====
 
@@ -121,8 +124,6 @@ FUNCTION SkClamp! (x!, lo!, hi!)
     END IF
 END FUNCTION
 
-' The elevation (degrees, about the shoulder) below which a point on the
-' shell of radius reach! would be less than minHeight! above the table.
 ' The largest rise of readings first% to last% above an earlier one: the
 ' reading top! that stands most above the lowest reading before it,
 ' floorBefore! (the first such reading if two rise as much).  A series
@@ -142,6 +143,8 @@ SUB SkLargestRise (values!(), first%, last%, top!, floorBefore!)
     NEXT k%
 END SUB
 
+' The elevation (degrees, about the shoulder) below which a point on the
+' shell of radius reach! would be less than minHeight! above the table.
 FUNCTION SkLowestElevation! (reach!, minHeight!, shoulderHeight!)
     SkLowestElevation! = SkArcSin!((minHeight! - shoulderHeight!) / reach!)
 END FUNCTION
@@ -395,6 +398,25 @@ FUNCTION SkSmoothed! (values!(), first%, last%, k%, halfWidth%)
         total! = total! + values!(j%)
     NEXT j%
     SkSmoothed! = total! / (hi% - lo% + 1)
+END FUNCTION
+
+' A move whose base turns baseSteps& half-steps while the other joints
+' move at most otherSteps&.  One @STEP runs every motor at one rate, the
+' slowest joint's no-slip rate slowRate! (half-steps/s): with a load in
+' the hand a lift is slow, and the base then turns slowly all the way.
+' Two @STEPs, base and lift together until the lift is done and then the
+' base alone at fastRate!, take otherSteps& / slowRate! + the rest /
+' fastRate! + extraSec! (the second command and its start).  Returns the
+' share of the base's turn for the first @STEP, otherSteps& / baseSteps&,
+' when two are quicker, else 1 (one @STEP; also when nothing but the base
+' moves, whose own rate is then the move's).
+FUNCTION SkSplitShare! (baseSteps&, otherSteps&, slowRate!, fastRate!, extraSec!)
+    DIM oneSec!, twoSec!
+    SkSplitShare! = 1
+    IF baseSteps& <= otherSteps& OR otherSteps& <= 0 OR slowRate! <= 0 OR fastRate! <= slowRate! THEN EXIT FUNCTION
+    oneSec! = baseSteps& / slowRate!
+    twoSec! = otherSteps& / slowRate! + (baseSteps& - otherSteps&) / fastRate! + extraSec!
+    IF twoSec! < oneSec! THEN SkSplitShare! = otherSteps& / baseSteps&
 END FUNCTION
 '==== LIB/TESTKIT.BAS: SUBs and FUNCTIONs ====
 
@@ -657,4 +679,22 @@ SUB TestSight
     CheckNear CDBL(SkSightElevation!(10, 5, 0, 17.5)), 16.60#, .01#, "level sight"
     CheckNear CDBL(SkSightElevation!(10, 5, -30, 17.5)), 2.218#, .005#, "sight 30 degrees down"
     CheckNear CDBL(SkSightElevation!(0, 0, 90, 17.5)), 90#, .01#, "sight straight up"
+END SUB
+
+' Splitting a move: base and lift together, then the base alone.
+SUB TestSplitShare
+    ' The worn arm's move to its first row: base 1728 half-steps, shoulder
+    ' 1180, at sp 220 (1843200 / (256 * 35) = 205.71 half-steps/s).  One
+    ' @STEP: 1728 / 205.71 = 8.40 s.  Two: 1180 / 205.71 + 548 / 400 + 0.2
+    ' = 5.736 + 1.370 + 0.2 = 7.31 s, so split, 1180 / 1728 = 0.68287 of
+    ' the base's turn in the first.
+    CheckNear CDBL(SkSplitShare!(1728, 1180, 205.71, 400, .2)), .68287#, .0001#, "a loaded lift with a long base turn is split"
+    ' The base turns less than the lift: one @STEP.
+    CheckNear CDBL(SkSplitShare!(500, 900, 205.71, 400, .2)), 1#, 0#, "a short base turn is not split"
+    ' No load, every joint at 400: one @STEP.
+    CheckNear CDBL(SkSplitShare!(1728, 1180, 400, 400, .2)), 1#, 0#, "one rate for all is not split"
+    ' One: 1000 / 200 = 5.0 s; two: 980 / 200 + 20 / 400 + 0.2 = 5.15 s.
+    CheckNear CDBL(SkSplitShare!(1000, 980, 200, 400, .2)), 1#, 0#, "a split that saves less than it costs"
+    ' Nothing but the base moves: nothing to do together, one @STEP.
+    CheckNear CDBL(SkSplitShare!(2000, 0, 200, 400, .2)), 1#, 0#, "nothing but the base"
 END SUB

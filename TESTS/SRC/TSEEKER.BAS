@@ -17,6 +17,7 @@ DECLARE SUB TestReadingFraction ()
 DECLARE SUB TestRemoveSteps ()
 DECLARE SUB TestSight ()
 DECLARE SUB TestSmoothed ()
+DECLARE SUB TestSplitShare ()
 
 CONST SAMPLES = 40
 CONST LONGSAMPLES = 120
@@ -31,6 +32,7 @@ TestDetrendedPeak
 TestRemoveSteps
 TestReadingFraction
 TestSight
+TestSplitShare
 TestSummary
 
 ' The largest rise above an earlier reading, as a sweep's early stop
@@ -265,4 +267,22 @@ SUB TestSight
     CheckNear CDBL(SkSightElevation!(10, 5, 0, 17.5)), 16.60#, .01#, "level sight"
     CheckNear CDBL(SkSightElevation!(10, 5, -30, 17.5)), 2.218#, .005#, "sight 30 degrees down"
     CheckNear CDBL(SkSightElevation!(0, 0, 90, 17.5)), 90#, .01#, "sight straight up"
+END SUB
+
+' Splitting a move: base and lift together, then the base alone.
+SUB TestSplitShare
+    ' The worn arm's move to its first row: base 1728 half-steps, shoulder
+    ' 1180, at sp 220 (1843200 / (256 * 35) = 205.71 half-steps/s).  One
+    ' @STEP: 1728 / 205.71 = 8.40 s.  Two: 1180 / 205.71 + 548 / 400 + 0.2
+    ' = 5.736 + 1.370 + 0.2 = 7.31 s, so split, 1180 / 1728 = 0.68287 of
+    ' the base's turn in the first.
+    CheckNear CDBL(SkSplitShare!(1728, 1180, 205.71, 400, .2)), .68287#, .0001#, "a loaded lift with a long base turn is split"
+    ' The base turns less than the lift: one @STEP.
+    CheckNear CDBL(SkSplitShare!(500, 900, 205.71, 400, .2)), 1#, 0#, "a short base turn is not split"
+    ' No load, every joint at 400: one @STEP.
+    CheckNear CDBL(SkSplitShare!(1728, 1180, 400, 400, .2)), 1#, 0#, "one rate for all is not split"
+    ' One: 1000 / 200 = 5.0 s; two: 980 / 200 + 20 / 400 + 0.2 = 5.15 s.
+    CheckNear CDBL(SkSplitShare!(1000, 980, 200, 400, .2)), 1#, 0#, "a split that saves less than it costs"
+    ' Nothing but the base moves: nothing to do together, one @STEP.
+    CheckNear CDBL(SkSplitShare!(2000, 0, 200, 400, .2)), 1#, 0#, "nothing but the base"
 END SUB
