@@ -280,3 +280,30 @@ def test_a_climb_sweep_that_falls_from_its_start_is_moved_back(program):
     run = search_at(program, "worn", 17, [10.330035373911723, 13.875645549647638, 5.032958301371843])
     assert run.verdict.success, run.verdict.text()
     assert "to row 2" not in run.transcript
+
+
+def step_commands(run):
+    """The @STEP commands the robot received: (speed code, [J1 .. J6])."""
+    out = []
+    for entry in run.bench.robot.trace:
+        if entry.kind == "command" and entry.text.startswith("@STEP"):
+            numbers = [int(n) for n in entry.text[5:].split(",")]
+            out.append((numbers[0], numbers[1:]))
+    return out
+
+
+def test_a_loaded_arm_lifts_with_the_base_then_turns_the_base_alone(program):
+    """With 8 oz in the hand (slip-balk) the shoulder's no-slip rate is
+    about half the base's.  One @STEP runs every motor at one rate, so the
+    move from home to the first row's start (the base turning 88 degrees)
+    goes as two: base and lift together until the lift is done, then the
+    base alone at full speed.  Without a load it stays one @STEP."""
+    loaded = step_commands(search_at(program, "slip-balk", 3, shell_point(20.0, 18.8)))
+    (sp1, first), (sp2, second) = loaded[0], loaded[1]
+    assert abs(first[0]) == max(abs(j) for j in first[1:])
+    assert second[1:] == [0, 0, 0, 0, 0] and second[0] * first[0] > 0
+    assert abs(first[0] + second[0]) == 1728
+    assert sp2 > sp1
+    unloaded = step_commands(search_at(program, "nominal", 3, shell_point(20.0, 18.8)))
+    assert unloaded[0][1][0] == -1728 and unloaded[1][1][1:] == [0, 0, 0, 0, 0]
+    assert unloaded[1][1][0] > 0
