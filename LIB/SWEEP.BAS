@@ -55,7 +55,6 @@ DECLARE FUNCTION SwMessage$ ()
 DECLARE FUNCTION SwPassedClean% ()
 DECLARE FUNCTION SwSegmentOf% (k%)
 DECLARE FUNCTION SwMove% (az!, el!, radius!, tilt!, sp%, sampling%)
-DECLARE FUNCTION SwOtherSteps& (moveSteps AS ANY)
 DECLARE FUNCTION SwStandsOut% ()
 DECLARE FUNCTION SwSweepTo% (az!, el!, radius!, tilt!, sp%, segmentDeg!, stopEarly%)
 DECLARE FUNCTION SwTopInside% ()
@@ -620,7 +619,7 @@ END FUNCTION
 ' segment of the current sweep (or two segments, when a loaded arm's slow
 ' lift and long base turn are quicker as two @STEPs).
 FUNCTION SwMove% (az!, el!, radius!, tilt!, sp%, sampling%)
-    DIM target AS StepRecord, moveSteps AS StepRecord, baseOnly AS StepRecord
+    DIM target AS StepRecord, moveSteps AS StepRecord, baseOnly AS StepRecord, others AS StepRecord
     DIM status%, readStatus%, speed%, safe%, segNo%, value!, started!, seconds!, blocks%, share!
     status% = SwTargetFor%(az!, el!, radius!, target)
     IF status% = ROBOK AND tilt! <> 0 THEN status% = SwTilted%(tilt!, target)
@@ -642,7 +641,9 @@ FUNCTION SwMove% (az!, el!, radius!, tilt!, sp%, sampling%)
     ' the lift is done, then the base alone at its own speed.
     IF sp% = ROBAUTOSPEED AND moveSteps.J1 <> 0 AND (moveSteps.J2 <> 0 OR moveSteps.J3 <> 0) THEN
         baseOnly.J1 = moveSteps.J1
-        share! = SkSplitShare!(ABS(moveSteps.J1), SwOtherSteps&(moveSteps), RobStepRate!(safe%), RobStepRate!(RobSafeSpeed%(baseOnly)), SWSPLITSEC)
+        others = moveSteps
+        others.J1 = 0
+        share! = SkSplitShare!(ABS(moveSteps.J1), RobLongestSteps&(others), RobStepRate!(safe%), RobStepRate!(RobSafeSpeed%(baseOnly)), SWSPLITSEC)
         IF share! < 1 THEN
             status% = SwMove%(Sweep.Az + share! * (az! - Sweep.Az), el!, radius!, tilt!, sp%, sampling%)
             IF status% = ROBOK THEN status% = SwMove%(az!, el!, radius!, tilt!, sp%, sampling%)
@@ -720,17 +721,6 @@ FUNCTION SwMove% (az!, el!, radius!, tilt!, sp%, sampling%)
         END IF
     END IF
     SwMove% = ROBOK
-END FUNCTION
-
-' The most half-steps any joint but the base makes in moveSteps.
-FUNCTION SwOtherSteps& (moveSteps AS StepRecord)
-    DIM most&
-    most& = ABS(moveSteps.J2)
-    IF ABS(moveSteps.J3) > most& THEN most& = ABS(moveSteps.J3)
-    IF ABS(moveSteps.J4) > most& THEN most& = ABS(moveSteps.J4)
-    IF ABS(moveSteps.J5) > most& THEN most& = ABS(moveSteps.J5)
-    IF ABS(moveSteps.J6) > most& THEN most& = ABS(moveSteps.J6)
-    SwOtherSteps& = most&
 END FUNCTION
 
 ' True when the current sweep has passed its peak (SkPeakPassed%, on the

@@ -102,6 +102,7 @@ DECLARE FUNCTION RobDelay% (n%)
 DECLARE FUNCTION RobFail% (code%, text$)
 DECLARE FUNCTION RobIsInteger% (text$)
 DECLARE FUNCTION RobJointRate! (noLoadRadPerSec!, fullLoadRadPerSec!, stepsPerRad!)
+DECLARE FUNCTION RobLongestSteps& (moveSteps AS ANY)
 DECLARE FUNCTION RobMessage$ ()
 DECLARE FUNCTION RobMoveSeconds! (sp%, moveSteps AS ANY)
 DECLARE FUNCTION RobMoveTo% (sp%, target AS ANY)
@@ -786,9 +787,8 @@ FUNCTION RobMessage$ ()
     RobMessage$ = RobotMessageText
 END FUNCTION
 
-' Seconds a move takes at speed sp% if every motor turns at that rate:
-' the longest motor's count decides.
-FUNCTION RobMoveSeconds! (sp%, moveSteps AS StepRecord)
+' The most half-steps any motor makes in moveSteps.
+FUNCTION RobLongestSteps& (moveSteps AS StepRecord)
     DIM longest&
     longest& = ABS(moveSteps.J1)
     IF ABS(moveSteps.J2) > longest& THEN longest& = ABS(moveSteps.J2)
@@ -796,7 +796,13 @@ FUNCTION RobMoveSeconds! (sp%, moveSteps AS StepRecord)
     IF ABS(moveSteps.J4) > longest& THEN longest& = ABS(moveSteps.J4)
     IF ABS(moveSteps.J5) > longest& THEN longest& = ABS(moveSteps.J5)
     IF ABS(moveSteps.J6) > longest& THEN longest& = ABS(moveSteps.J6)
-    RobMoveSeconds! = longest& / RobStepRate!(sp%)
+    RobLongestSteps& = longest&
+END FUNCTION
+
+' Seconds a move takes at speed sp% if every motor turns at that rate:
+' the longest motor's count decides.
+FUNCTION RobMoveSeconds! (sp%, moveSteps AS StepRecord)
+    RobMoveSeconds! = RobLongestSteps&(moveSteps) / RobStepRate!(sp%)
 END FUNCTION
 
 ' Moves to absolute registers target and waits.
