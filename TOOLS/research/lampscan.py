@@ -9,9 +9,10 @@ Run:  PYTHONPATH=TOOLS python3 -m research.lampscan --profile bright-flicker \\
 
 Times are the bench's clock (the operator's start key comes about 2.4 s
 in).  The profile's own lamp events are replaced by the one scanned.  On
-the bench, lamps switched on or off every 0.2-0.5 s over whole searches
-(nominal during the climbs, bright-flicker at three points) never made a
-search fail; see SEARCH-DESIGN.txt, section 9.
+the bench, a lamp switched on or off every 0.15-0.5 s (through the climbs
+of a nominal and a bright-flicker search, and through whole bright-flicker
+searches at three points) never made a search fail; see SEARCH-DESIGN.txt,
+section 10.
 """
 
 from __future__ import annotations
