@@ -19,6 +19,7 @@
 DECLARE FUNCTION SkArcSin! (s!)
 DECLARE FUNCTION SkClamp! (x!, lo!, hi!)
 DECLARE FUNCTION SkDetrendedPeak% (values!(), first%, last%, halfWidth%, smooth%, maxStep!, height!)
+DECLARE FUNCTION SkEndPeak% (values!(), first%, last%, edge%, window%, least!, fromStart%, rise!)
 DECLARE FUNCTION SkIsStep% (values!(), k%, jump!, minJump!)
 DECLARE SUB SkLargestRise (values!(), first%, last%, top!, floorBefore!)
 DECLARE FUNCTION SkLowestElevation! (reach!, minHeight!, shoulderHeight!)
@@ -126,6 +127,41 @@ FUNCTION SkDetrendedPeak% (values!(), first%, last%, halfWidth%, smooth%, maxSte
         END IF
     NEXT k%
     SkDetrendedPeak% = best%
+END FUNCTION
+
+' Light rising steeply to an end of a series that ends before it falls:
+' the highest of readings first% to last%, when it lies within edge%
+' readings of the last one (or, with fromStart%, of the first one) and
+' stands at least least! above the lowest of the window% readings before
+' it (after it, at the start).  Returns its index, with that rise in
+' rise!; 0 when there is none.  Light that only slopes gently rises by
+' less over window% readings, however far it goes in all.
+FUNCTION SkEndPeak% (values!(), first%, last%, edge%, window%, least!, fromStart%, rise!)
+    DIM k%, top%, from%, upTo%, lowest!
+    SkEndPeak% = 0
+    rise! = 0
+    top% = first%
+    FOR k% = first% + 1 TO last%
+        IF values!(k%) > values!(top%) THEN top% = k%
+    NEXT k%
+    IF top% > last% - edge% THEN
+        from% = top% - window%
+        upTo% = top% - 1
+    ELSEIF top% < first% + edge% AND fromStart% THEN
+        from% = top% + 1
+        upTo% = top% + window%
+    ELSE
+        EXIT FUNCTION
+    END IF
+    IF from% < first% THEN from% = first%
+    IF upTo% > last% THEN upTo% = last%
+    lowest! = values!(top%)
+    FOR k% = from% TO upTo%
+        IF values!(k%) < lowest! THEN lowest! = values!(k%)
+    NEXT k%
+    IF values!(top%) - lowest! < least! THEN EXIT FUNCTION
+    rise! = values!(top%) - lowest!
+    SkEndPeak% = top%
 END FUNCTION
 
 ' Where readings first% to last% peak, as a fractional index.  The

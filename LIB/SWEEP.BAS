@@ -45,6 +45,7 @@ DECLARE FUNCTION SwApproach% (az!, el!)
 DECLARE FUNCTION SwBlock% (value!)
 DECLARE FUNCTION SwCentred% (alongAzimuth%, az!, el!, radius!, halfWidth!, sp%)
 DECLARE FUNCTION SwClimb% (az!, el!, confirmed%)
+DECLARE FUNCTION SwEndPeak% (az!, el!, least!, fromStart%)
 DECLARE FUNCTION SwFineSweep% (alongAzimuth%, pattern%, az!, el!)
 DECLARE FUNCTION SwFirstLight% (row%, found%, az!, el!)
 DECLARE FUNCTION SwGoTo% (az!, el!, radius!)
@@ -65,6 +66,7 @@ DECLARE FUNCTION SwTilted% (tilt!, target AS ANY)
 DECLARE FUNCTION SwTiltLimit! (az!, el!, tilt!)
 DECLARE SUB SwBegin ()
 DECLARE SUB SwCleanPeak (az!, el!)
+DECLARE SUB SwElevationPeak (az!, el!)
 DECLARE SUB SwInit (searchStart!, blockReads%, blockSec!, dark!)
 DECLARE SUB SwLocate (az!, el!)
 DECLARE SUB SwPeak (az!, el!, strict%)
@@ -164,8 +166,11 @@ CONST SWELEVMIN = -25
 CONST SWELEVMARGIN = 5
 ' The highest row is there for points near ELMAX.  Their bump on the first
 ' climb shell is about 7 degrees wide at half height, so a sweep starting
-' only SWELEVMARGIN above ELMAX would show hardly a rise before its top:
-' after that row the elevation sweep starts SWHIGHMARGIN above ELMAX.
+' only SWELEVMARGIN above ELMAX would show hardly a rise before its top,
+' or start flat (the arm getting going) and then climb so steeply that the
+' rise looks like a lamp switched on: after that row, and after a row that
+' saw the light only rising to its end (a point far above or below it),
+' the elevation sweep starts SWHIGHMARGIN above ELMAX.
 CONST SWHIGHMARGIN = 10
 
 TYPE SweepRecord
@@ -298,6 +303,57 @@ FUNCTION SwCentred% (alongAzimuth%, az!, el!, radius!, halfWidth!, sp%)
     SwCentred% = ROBOK
 END FUNCTION
 
+' An elevation sweep's peak, as SwCleanPeak finds it.  A sweep that starts
+' a few degrees above a point reads flat while the arm gets going and then
+' climbs into the LEDs' bump so steeply that the rise can pass for a lamp
+' switched on and be taken out, leaving nothing.  So when nothing is left
+' once the steps are out, but the readings as taken rose by MINSIGNAL /
+' SWELEVSHARE and fell back (SkPeakPassed%), that rise is the peak: the
+' climb checks it, as it checks every first-light peak.
+SUB SwElevationPeak (az!, el!)
+    DIM rawTop!, rawAt%, rawFloor!, rawAz!, rawEl!
+    rawTop! = Sweep.Top
+    rawAt% = Sweep.TopAt
+    rawFloor! = Sweep.FloorBefore
+    rawAz! = az!
+    rawEl! = el!
+    SwLocate rawAz!, rawEl!
+    SwCleanPeak az!, el!
+    IF Sweep.Top - Sweep.FloorBefore >= Setting.MinSignal / SWELEVSHARE THEN EXIT SUB
+    IF NOT SkPeakPassed%(rawTop!, rawFloor!, Sweep.Latest, Setting.MinSignal / SWELEVSHARE, SWDROPSHARE) THEN EXIT SUB
+    Sweep.Top = rawTop!
+    Sweep.TopAt = rawAt%
+    Sweep.FloorBefore = rawFloor!
+    az! = rawAz!
+    el! = rawEl!
+END SUB
+
+' A row whose light grows towards one of its ends and has not fallen back
+' there: a point near the end's azimuth, but so far above or below the row
+' that only its bump's flank is seen, and the row ends before the bump
+' falls, so nothing is prominent.  In a room that is not bright the light
+' changes by at most about 15 counts along a whole row, gently, and a
+' bump's flank is steep.  So when the row's highest reading lies within
+' SWTRENDDEG of an end and stands least! above the lowest reading in the
+' 2 * SWTRENDDEG before it (SkEndPeak%), it is taken for the row's peak,
+' and the function is true.  The start of a row counts only when
+' fromStart%: at the start of a later row the cell may still glow from the
+' sweeps before it (it forgets light in 250-600 ms), and that light too
+' falls from the start.
+FUNCTION SwEndPeak% (az!, el!, least!, fromStart%)
+    DIM k%, edge%, rise!
+    SwEndPeak% = 0
+    IF Sweep.Count = 0 OR Sweep.Segments = 0 THEN EXIT FUNCTION
+    edge% = SwTrendHalfWidth% + SWTRENDSMOOTH
+    k% = SkEndPeak%(SwReading(), 1, Sweep.Count, edge%, 2 * edge%, least!, fromStart%, rise!)
+    IF k% = 0 THEN EXIT FUNCTION
+    Sweep.TopAt = k%
+    Sweep.Top = SwReading(k%)
+    Sweep.FloorBefore = Sweep.Top - rise!
+    SwLocate az!, el!
+    SwEndPeak% = -1
+END FUNCTION
+
 ' One sweep of the second climb shell, along azimuth upwards when
 ' alongAzimuth%, else along elevation downwards, with only the LEDs of
 ' pattern% lit: a pair on a line through the point across the sweep (for
@@ -393,8 +449,18 @@ FUNCTION SwFirstLight% (row%, found%, az!, el!)
     IF drift% THEN
         IF SwTrendPeak%(az!, el!, Setting.MinSignal / SWDRIFTFAINT) THEN seen% = -1
     ELSEIF NOT seen% THEN
-        seen% = SwTrendPeak%(az!, el!, Setting.MinSignal / SWFAINTSHARE)
+        ' Not a bright room (that took the branch above).  Light rising to
+        ' an end of the row curves up there, and the second look would see
+        ' a bump on that curve, so the end is asked first.
+        seen% = SwEndPeak%(az!, el!, Setting.MinSignal / SWFAINTSHARE, row% = 1)
+        IF seen% THEN
+            margin! = SWHIGHMARGIN
+        ELSE
+            seen% = SwTrendPeak%(az!, el!, Setting.MinSignal / SWFAINTSHARE)
+        END IF
     END IF
+    ' The rows reach past the region searched; the point lies inside it.
+    az! = SkClamp!(az!, -Setting.AzLimit, Setting.AzLimit)
     IF NOT seen% THEN
         SwFirstLight% = ROBOK
         EXIT FUNCTION
@@ -428,7 +494,7 @@ FUNCTION SwFirstLight% (row%, found%, az!, el!)
             SwFirstLight% = status%
             EXIT FUNCTION
         END IF
-        SwCleanPeak az!, el!
+        SwElevationPeak az!, el!
         ' Brightest at the start, the light lies higher than the look said;
         ' no clear rise, the look was misled (room light, a reflection).
         IF Sweep.TopAt <= SWEDGE OR Sweep.Top - Sweep.FloorBefore < Setting.MinSignal / SWELEVSHARE THEN looked% = 0
@@ -445,7 +511,7 @@ FUNCTION SwFirstLight% (row%, found%, az!, el!)
             SwFirstLight% = status%
             EXIT FUNCTION
         END IF
-        SwCleanPeak az!, el!
+        SwElevationPeak az!, el!
     END IF
     ' In a bright room the cell is high on its curve, where the LEDs add
     ' few counts; a half-size rise will do here, since the climb checks it.

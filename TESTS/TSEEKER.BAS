@@ -25,6 +25,7 @@
 DECLARE FUNCTION SkArcSin! (s!)
 DECLARE FUNCTION SkClamp! (x!, lo!, hi!)
 DECLARE FUNCTION SkDetrendedPeak% (values!(), first%, last%, halfWidth%, smooth%, maxStep!, height!)
+DECLARE FUNCTION SkEndPeak% (values!(), first%, last%, edge%, window%, least!, fromStart%, rise!)
 DECLARE FUNCTION SkIsStep% (values!(), k%, jump!, minJump!)
 DECLARE SUB SkLargestRise (values!(), first%, last%, top!, floorBefore!)
 DECLARE FUNCTION SkLowestElevation! (reach!, minHeight!, shoulderHeight!)
@@ -62,6 +63,7 @@ DECLARE SUB TestSummary ()
 
 DECLARE SUB TestAngles ()
 DECLARE SUB TestDetrendedPeak ()
+DECLARE SUB TestEndPeak ()
 DECLARE SUB TestLargestRise ()
 DECLARE SUB TestPeakIndex ()
 DECLARE SUB TestPeakPassed ()
@@ -95,6 +97,7 @@ TestPeakPassed
 TestLargestRise
 TestProminentPeak
 TestDetrendedPeak
+TestEndPeak
 TestRemoveSteps
 TestReadingFraction
 TestSight
@@ -190,6 +193,41 @@ FUNCTION SkDetrendedPeak% (values!(), first%, last%, halfWidth%, smooth%, maxSte
         END IF
     NEXT k%
     SkDetrendedPeak% = best%
+END FUNCTION
+
+' Light rising steeply to an end of a series that ends before it falls:
+' the highest of readings first% to last%, when it lies within edge%
+' readings of the last one (or, with fromStart%, of the first one) and
+' stands at least least! above the lowest of the window% readings before
+' it (after it, at the start).  Returns its index, with that rise in
+' rise!; 0 when there is none.  Light that only slopes gently rises by
+' less over window% readings, however far it goes in all.
+FUNCTION SkEndPeak% (values!(), first%, last%, edge%, window%, least!, fromStart%, rise!)
+    DIM k%, top%, from%, upTo%, lowest!
+    SkEndPeak% = 0
+    rise! = 0
+    top% = first%
+    FOR k% = first% + 1 TO last%
+        IF values!(k%) > values!(top%) THEN top% = k%
+    NEXT k%
+    IF top% > last% - edge% THEN
+        from% = top% - window%
+        upTo% = top% - 1
+    ELSEIF top% < first% + edge% AND fromStart% THEN
+        from% = top% + 1
+        upTo% = top% + window%
+    ELSE
+        EXIT FUNCTION
+    END IF
+    IF from% < first% THEN from% = first%
+    IF upTo% > last% THEN upTo% = last%
+    lowest! = values!(top%)
+    FOR k% = from% TO upTo%
+        IF values!(k%) < lowest! THEN lowest! = values!(k%)
+    NEXT k%
+    IF values!(top%) - lowest! < least! THEN EXIT FUNCTION
+    rise! = values!(top%) - lowest!
+    SkEndPeak% = top%
 END FUNCTION
 
 ' Where readings first% to last% peak, as a fractional index.  The
@@ -446,6 +484,52 @@ SUB TestSummary
     SYSTEM
 END SUB
 '==== TESTS/SRC/TSEEKER.BAS: SUBs and FUNCTIONs ====
+
+' Light rising steeply to a row's end (SkEndPeak%), on 120 readings, with
+' the top within 10 readings of an end, measured over the 20 readings
+' beside it, needing a rise of 10.
+SUB TestEndPeak
+    DIM v!(1 TO LONGSAMPLES), k%, rise!
+    ' Room light sloping up by 15 counts over the whole row (0.125 a
+    ' reading): 20 readings before the top it was only 2.5 lower.
+    FOR k% = 1 TO LONGSAMPLES
+        v!(k%) = 2700 + .125 * k%
+    NEXT k%
+    k% = SkEndPeak%(v!(), 1, LONGSAMPLES, 10, 20, 10, -1, rise!)
+    Check (k% = 0), "a gentle slope to the end is no peak: rise" + STR$(rise!)
+    ' Flat to reading 90, then one count a reading up to 2730 at 120: the
+    ' lowest of readings 100 to 119 is 2710, a rise of 20.
+    FOR k% = 1 TO LONGSAMPLES
+        v!(k%) = 2700
+        IF k% > 90 THEN v!(k%) = 2700 + k% - 90
+    NEXT k%
+    k% = SkEndPeak%(v!(), 1, LONGSAMPLES, 10, 20, 10, 0, rise!)
+    Check (k% = LONGSAMPLES AND rise! = 20), "a steep rise to the end: got" + STR$(k%) + STR$(rise!)
+    ' The same reversed, falling from the start: only when the start counts.
+    FOR k% = 1 TO LONGSAMPLES
+        v!(k%) = 2700
+        IF k% < 31 THEN v!(k%) = 2730 - k% + 1
+    NEXT k%
+    k% = SkEndPeak%(v!(), 1, LONGSAMPLES, 10, 20, 10, 0, rise!)
+    Check (k% = 0), "a fall from the start, the start not counted"
+    k% = SkEndPeak%(v!(), 1, LONGSAMPLES, 10, 20, 10, -1, rise!)
+    Check (k% = 1 AND rise! = 20), "a fall from the start: got" + STR$(k%) + STR$(rise!)
+    ' A top 5 readings before the end (2725 at 115, then down to 2720):
+    ' the lowest of readings 95 to 114 is 2705.
+    FOR k% = 1 TO LONGSAMPLES
+        v!(k%) = 2700
+        IF k% > 90 THEN v!(k%) = 2700 + k% - 90
+        IF k% > 115 THEN v!(k%) = 2725 - (k% - 115)
+    NEXT k%
+    k% = SkEndPeak%(v!(), 1, LONGSAMPLES, 10, 20, 10, 0, rise!)
+    Check (k% = 115 AND rise! = 20), "a top just before the end: got" + STR$(k%) + STR$(rise!)
+    ' A bump in the middle (top 2730 at reading 60) is not at an end.
+    FOR k% = 1 TO LONGSAMPLES
+        v!(k%) = 2730 - ABS(k% - 60)
+    NEXT k%
+    k% = SkEndPeak%(v!(), 1, LONGSAMPLES, 10, 20, 10, -1, rise!)
+    Check (k% = 0), "a bump in the middle is not an end's"
+END SUB
 
 ' The largest rise above an earlier reading, as a sweep's early stop
 ' measures it.

@@ -9,6 +9,7 @@
 
 DECLARE SUB TestAngles ()
 DECLARE SUB TestDetrendedPeak ()
+DECLARE SUB TestEndPeak ()
 DECLARE SUB TestLargestRise ()
 DECLARE SUB TestPeakIndex ()
 DECLARE SUB TestPeakPassed ()
@@ -29,11 +30,58 @@ TestPeakPassed
 TestLargestRise
 TestProminentPeak
 TestDetrendedPeak
+TestEndPeak
 TestRemoveSteps
 TestReadingFraction
 TestSight
 TestSplitShare
 TestSummary
+
+' Light rising steeply to a row's end (SkEndPeak%), on 120 readings, with
+' the top within 10 readings of an end, measured over the 20 readings
+' beside it, needing a rise of 10.
+SUB TestEndPeak
+    DIM v!(1 TO LONGSAMPLES), k%, rise!
+    ' Room light sloping up by 15 counts over the whole row (0.125 a
+    ' reading): 20 readings before the top it was only 2.5 lower.
+    FOR k% = 1 TO LONGSAMPLES
+        v!(k%) = 2700 + .125 * k%
+    NEXT k%
+    k% = SkEndPeak%(v!(), 1, LONGSAMPLES, 10, 20, 10, -1, rise!)
+    Check (k% = 0), "a gentle slope to the end is no peak: rise" + STR$(rise!)
+    ' Flat to reading 90, then one count a reading up to 2730 at 120: the
+    ' lowest of readings 100 to 119 is 2710, a rise of 20.
+    FOR k% = 1 TO LONGSAMPLES
+        v!(k%) = 2700
+        IF k% > 90 THEN v!(k%) = 2700 + k% - 90
+    NEXT k%
+    k% = SkEndPeak%(v!(), 1, LONGSAMPLES, 10, 20, 10, 0, rise!)
+    Check (k% = LONGSAMPLES AND rise! = 20), "a steep rise to the end: got" + STR$(k%) + STR$(rise!)
+    ' The same reversed, falling from the start: only when the start counts.
+    FOR k% = 1 TO LONGSAMPLES
+        v!(k%) = 2700
+        IF k% < 31 THEN v!(k%) = 2730 - k% + 1
+    NEXT k%
+    k% = SkEndPeak%(v!(), 1, LONGSAMPLES, 10, 20, 10, 0, rise!)
+    Check (k% = 0), "a fall from the start, the start not counted"
+    k% = SkEndPeak%(v!(), 1, LONGSAMPLES, 10, 20, 10, -1, rise!)
+    Check (k% = 1 AND rise! = 20), "a fall from the start: got" + STR$(k%) + STR$(rise!)
+    ' A top 5 readings before the end (2725 at 115, then down to 2720):
+    ' the lowest of readings 95 to 114 is 2705.
+    FOR k% = 1 TO LONGSAMPLES
+        v!(k%) = 2700
+        IF k% > 90 THEN v!(k%) = 2700 + k% - 90
+        IF k% > 115 THEN v!(k%) = 2725 - (k% - 115)
+    NEXT k%
+    k% = SkEndPeak%(v!(), 1, LONGSAMPLES, 10, 20, 10, 0, rise!)
+    Check (k% = 115 AND rise! = 20), "a top just before the end: got" + STR$(k%) + STR$(rise!)
+    ' A bump in the middle (top 2730 at reading 60) is not at an end.
+    FOR k% = 1 TO LONGSAMPLES
+        v!(k%) = 2730 - ABS(k% - 60)
+    NEXT k%
+    k% = SkEndPeak%(v!(), 1, LONGSAMPLES, 10, 20, 10, -1, rise!)
+    Check (k% = 0), "a bump in the middle is not an end's"
+END SUB
 
 ' The largest rise above an earlier reading, as a sweep's early stop
 ' measures it.

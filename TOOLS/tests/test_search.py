@@ -268,6 +268,44 @@ def test_a_point_near_the_top_corner_found_by_the_high_row(program):
     assert run.verdict.success, run.verdict.text()
 
 
+def test_light_rising_to_the_far_end_of_a_row_is_taken_for_the_point(program):
+    """Lit lab, a point at azimuth 78.9, elevation 58.6: 39 degrees above
+    the first row, near its far end.  The row's light rose by about 35
+    counts over its last 60 degrees and the row ended before it fell
+    back, so no reading was prominent, and the search went on with two
+    more rows (51 s).  In a room that is not bright, light rising steeply
+    to a row's end is the point's bump cut off by the end: the elevation
+    sweep goes there at once."""
+    run = operator_search(load_profile("nominal").with_overrides({
+        "seeds": {"master": 23, "target": 11003}}), program=program)
+    assert abs(run.verdict.target_azimuth_deg - 78.9) < 0.1
+    assert abs(run.verdict.target_elevation_deg - 58.6) < 0.1
+    assert "to row 2" not in run.transcript
+    assert run.verdict.success, run.verdict.text()
+
+
+def test_light_falling_from_the_start_of_a_row_is_taken_for_the_point(program):
+    """The same point mirrored to azimuth -78.9, at the first row's start:
+    the row's light falls from its first readings and never rose before
+    them, so nothing was prominent there either (58 s, three rows)."""
+    run = search_at(program, "nominal", 23, [1.7553514807655186, -8.947101267903014, 22.61713895231823])
+    assert "to row 2" not in run.transcript
+    assert run.verdict.success, run.verdict.text()
+
+
+def test_an_elevation_sweep_starting_just_above_the_point_keeps_its_rise(program):
+    """Lit lab, a point at azimuth 65, elevation 58, near ELMAX.  The
+    elevation sweep after the first row started 7 degrees above it, read
+    flat while the arm got going, then climbed into the LEDs' bump so
+    steeply (80 counts in a quarter of a second) that the rise passed for
+    a lamp switched on and was taken out; nothing was left, and the search
+    needed two more rows (62 s).  A rise that fell back is now kept when
+    taking the steps out leaves nothing."""
+    run = search_at(program, "nominal", 127, [3.9191872704800805, 8.4047242243175, 22.520841682737455])
+    assert "to row 2" not in run.transcript
+    assert run.verdict.success, run.verdict.text()
+
+
 def test_a_climb_sweep_that_falls_from_its_start_is_moved_back(program):
     """Worn bench, a point at azimuth 53.3, elevation -8.7: first light's
     estimate was 12 degrees too far, so the first climb sweep started on
