@@ -19,7 +19,7 @@
 DECLARE FUNCTION SkArcSin! (s!)
 DECLARE FUNCTION SkClamp! (x!, lo!, hi!)
 DECLARE FUNCTION SkDetrendedPeak% (values!(), first%, last%, halfWidth%, smooth%, maxStep!, height!)
-DECLARE FUNCTION SkEndPeak% (values!(), first%, last%, edge%, window%, least!, fromStart%, rise!)
+DECLARE FUNCTION SkEndPeak% (values!(), first%, last%, edge%, span%, least!, fromStart%, rise!)
 DECLARE FUNCTION SkIsStep% (values!(), k%, jump!, minJump!)
 DECLARE SUB SkLargestRise (values!(), first%, last%, top!, floorBefore!)
 DECLARE FUNCTION SkLowestElevation! (reach!, minHeight!, shoulderHeight!)
@@ -132,11 +132,11 @@ END FUNCTION
 ' Light rising steeply to an end of a series that ends before it falls:
 ' the highest of readings first% to last%, when it lies within edge%
 ' readings of the last one (or, with fromStart%, of the first one) and
-' stands at least least! above the lowest of the window% readings before
+' stands at least least! above the lowest of the span% readings before
 ' it (after it, at the start).  Returns its index, with that rise in
 ' rise!; 0 when there is none.  Light that only slopes gently rises by
-' less over window% readings, however far it goes in all.
-FUNCTION SkEndPeak% (values!(), first%, last%, edge%, window%, least!, fromStart%, rise!)
+' less over span% readings, however far it goes in all.
+FUNCTION SkEndPeak% (values!(), first%, last%, edge%, span%, least!, fromStart%, rise!)
     DIM k%, top%, from%, upTo%, lowest!
     SkEndPeak% = 0
     rise! = 0
@@ -145,11 +145,11 @@ FUNCTION SkEndPeak% (values!(), first%, last%, edge%, window%, least!, fromStart
         IF values!(k%) > values!(top%) THEN top% = k%
     NEXT k%
     IF top% > last% - edge% THEN
-        from% = top% - window%
+        from% = top% - span%
         upTo% = top% - 1
     ELSEIF top% < first% + edge% AND fromStart% THEN
         from% = top% + 1
-        upTo% = top% + window%
+        upTo% = top% + span%
     ELSE
         EXIT FUNCTION
     END IF
