@@ -311,6 +311,7 @@ DECLARE FUNCTION SwBlock% (value!)
 DECLARE FUNCTION SwCentred% (alongAzimuth%, az!, el!, radius!, halfWidth!, sp%)
 DECLARE FUNCTION SwClimb% (az!, el!, confirmed%)
 DECLARE FUNCTION SwEndPeak% (az!, el!, least!, fromStart%)
+DECLARE FUNCTION SwFellFromStart% ()
 DECLARE FUNCTION SwFineSweep% (alongAzimuth%, pattern%, az!, el!)
 DECLARE FUNCTION SwFirstLight% (row%, found%, az!, el!)
 DECLARE FUNCTION SwGoTo% (az!, el!, radius!)
@@ -319,6 +320,7 @@ DECLARE FUNCTION SwLine% (fromAz!, fromEl!, toAz!, toEl!, radius!, sp%, az!, el!
 DECLARE FUNCTION SwLook% (peakAz!, el!, highEl!, lowEl!, looked%)
 DECLARE FUNCTION SwMessage$ ()
 DECLARE FUNCTION SwPassedClean% ()
+DECLARE FUNCTION SwRowPeak% (row%, az!, el!, margin!)
 DECLARE FUNCTION SwSegmentOf% (k%)
 DECLARE FUNCTION SwMove% (az!, el!, radius!, tilt!, sp%, sampling%)
 DECLARE FUNCTION SwStandsOut% ()
@@ -842,6 +844,7 @@ TYPE SweepRecord
     Started AS SINGLE
     Dark AS SINGLE
     Best AS SINGLE
+    FallStop AS INTEGER
 END TYPE
 
 DIM SHARED Sweep AS SweepRecord
@@ -2768,6 +2771,22 @@ SUB SwElevationPeak (az!, el!)
     el! = rawEl!
 END SUB
 
+' True when the current sweep's highest reading is among its first
+' SKSTEPSPAN and its latest lies MINSIGNAL below it: its light has only
+' fallen since it began.
+FUNCTION SwFellFromStart% ()
+    DIM k%, top!, last%
+    SwFellFromStart% = 0
+    IF Sweep.Count <= SKSTEPSPAN THEN EXIT FUNCTION
+    FOR k% = 1 TO SKSTEPSPAN
+        IF SwReading(k%) > top! THEN top! = SwReading(k%)
+    NEXT k%
+    FOR k% = SKSTEPSPAN + 1 TO Sweep.Count
+        IF SwReading(k%) > top! THEN EXIT FUNCTION
+    NEXT k%
+    IF Sweep.Latest <= top! - Setting.MinSignal THEN SwFellFromStart% = -1
+END FUNCTION
+
 ' A row whose light grows towards one of its ends and has not fallen back
 ' there: a point near the end's azimuth, but so far above or below the row
 ' that only its bump's flank is seen, and the row ends before the bump
@@ -2827,7 +2846,7 @@ END FUNCTION
 ' there.  found% is false when neither saw the light rise by MINSIGNAL.
 FUNCTION SwFirstLight% (row%, found%, az!, el!)
     DIM status%, lowest!, rowEl!, fromAz!, toAz!, radius!, highEl!, lowEl!, looked%, floorEl!
-    DIM rise!, seen%, drift%, edge%, margin!
+    DIM seen%, margin!, fell%, passedAz!, passedEl!, passedRise!
     found% = 0
     margin! = SWELEVMARGIN
     lowest! = SkLowestElevation!(Setting.Reach, Setting.MinHeight, KINSHOULDERHEIGHT)
@@ -2866,38 +2885,38 @@ FUNCTION SwFirstLight% (row%, found%, az!, el!)
     END IF
     IF NOT SwPassedClean% THEN
         SwShow "first light: azimuth sweep" + STR$(row%)
+        ' In a room that is not bright, a move that passed near the point
+        ' but ended before its light fell back by SWDROPSHARE leaves the
+        ' cell glowing into the row, whose light then only falls from its
+        ' start and never rises and falls.  Such a row stops once it has
+        ' fallen by MINSIGNAL (Sweep.FallStop), and the move's peak is the
+        ' row's.
+        fell% = 0
+        IF row% = 1 AND Sweep.Dark < SWLOOKDARK AND Sweep.Top - Sweep.FloorBefore >= Setting.MinSignal THEN
+            IF Sweep.Top - Sweep.Latest >= Setting.MinSignal / SWFAINTSHARE THEN
+                passedRise! = Sweep.Top - Sweep.FloorBefore
+                SwLocate passedAz!, passedEl!
+                fell% = -1
+            END IF
+        END IF
         SwBegin
+        Sweep.FallStop = fell%
         status% = SwSweepTo%(toAz!, rowEl!, Setting.ScanRadius, 0, ROBAUTOSPEED, SWSEGMENTDEG, -1)
+        Sweep.FallStop = 0
         IF status% <> ROBOK THEN
             SwFirstLight% = status%
             EXIT FUNCTION
         END IF
+        IF fell% THEN fell% = SwFellFromStart%
     END IF
-    ' A point far above or below the row shows only as a faint rise; the
-    ' elevation sweep through it (which must then see MINSIGNAL /
-    ' SWELEVSHARE) is cheaper than another row.
-    SwCleanPeak az!, el!
-    rise! = Sweep.Top - Sweep.FloorBefore
-    seen% = rise! >= Setting.MinSignal / SWFAINTSHARE
-    ' In a bright room a rise below SWDRIFTRISE * MINSIGNAL may be the
-    ' room light's drift, so the second look decides, unless the rise lies
-    ' too near an end of the row for the second look to see it there;
-    ' elsewhere the second look is asked only when nothing stood out.
-    drift% = Sweep.Dark >= SWLOOKDARK AND rise! < SWDRIFTRISE * Setting.MinSignal
-    edge% = SwTrendHalfWidth% + SWTRENDSMOOTH
-    IF seen% AND (Sweep.TopAt <= edge% OR Sweep.TopAt > Sweep.Count - edge%) THEN drift% = 0
-    IF drift% THEN
-        IF SwTrendPeak%(az!, el!, Setting.MinSignal / SWDRIFTFAINT) THEN seen% = -1
-    ELSEIF NOT seen% THEN
-        ' Not a bright room (that took the branch above).  Light rising to
-        ' an end of the row curves up there, and the second look would see
-        ' a bump on that curve, so the end is asked first.
-        seen% = SwEndPeak%(az!, el!, Setting.MinSignal / SWFAINTSHARE, row% = 1)
-        IF seen% THEN
-            margin! = SWHIGHMARGIN
-        ELSE
-            seen% = SwTrendPeak%(az!, el!, Setting.MinSignal / SWFAINTSHARE)
-        END IF
+    IF fell% THEN
+        ' The row's light only fell from its start: the move passed the
+        ' point, and the cell still glowed from it as the row began.
+        az! = passedAz!
+        Sweep.FloorBefore = Sweep.Top - passedRise!
+        seen% = -1
+    ELSE
+        seen% = SwRowPeak%(row%, az!, el!, margin!)
     END IF
     ' The rows reach past the region searched; the point lies inside it.
     az! = SkClamp!(az!, -Setting.AzLimit, Setting.AzLimit)
@@ -3238,6 +3257,12 @@ END FUNCTION
 FUNCTION SwPassedClean% ()
     DIM k%, jump!, stepped%, steps%, top!, floorBefore!
     SwPassedClean% = 0
+    IF Sweep.FallStop THEN
+        IF SwFellFromStart% THEN
+            SwPassedClean% = -1
+            EXIT FUNCTION
+        END IF
+    END IF
     IF NOT SkPeakPassed%(Sweep.Top, Sweep.FloorBefore, Sweep.Latest, Setting.MinSignal, SWDROPSHARE) THEN EXIT FUNCTION
     ' Back from the top to the lowest reading before it.
     k% = Sweep.TopAt
@@ -3333,6 +3358,42 @@ SUB SwLocate (az!, el!)
     el! = SegFromEl(segNo%) + f! * (SegToEl(segNo%) - SegFromEl(segNo%))
     Sweep.PeakTilt = SegFromTilt(segNo%) + f! * (SegToTilt(segNo%) - SegFromTilt(segNo%))
 END SUB
+
+' A row's peak, into az!, el!: its most prominent reading, or in a bright
+' room the second look's, or in a room that is not bright the light
+' rising to an end of it.  True when the row saw the light at all.
+' margin! is raised to SWHIGHMARGIN when the point lies far above or
+' below the row.
+FUNCTION SwRowPeak% (row%, az!, el!, margin!)
+    DIM rise!, seen%, drift%, edge%
+    ' A point far above or below the row shows only as a faint rise; the
+    ' elevation sweep through it (which must then see MINSIGNAL /
+    ' SWELEVSHARE) is cheaper than another row.
+    SwCleanPeak az!, el!
+    rise! = Sweep.Top - Sweep.FloorBefore
+    seen% = rise! >= Setting.MinSignal / SWFAINTSHARE
+    ' In a bright room a rise below SWDRIFTRISE * MINSIGNAL may be the
+    ' room light's drift, so the second look decides, unless the rise lies
+    ' too near an end of the row for the second look to see it there;
+    ' elsewhere the second look is asked only when nothing stood out.
+    drift% = Sweep.Dark >= SWLOOKDARK AND rise! < SWDRIFTRISE * Setting.MinSignal
+    edge% = SwTrendHalfWidth% + SWTRENDSMOOTH
+    IF seen% AND (Sweep.TopAt <= edge% OR Sweep.TopAt > Sweep.Count - edge%) THEN drift% = 0
+    IF drift% THEN
+        IF SwTrendPeak%(az!, el!, Setting.MinSignal / SWDRIFTFAINT) THEN seen% = -1
+    ELSEIF NOT seen% THEN
+        ' Not a bright room (that took the branch above).  Light rising to
+        ' an end of the row curves up there, and the second look would see
+        ' a bump on that curve, so the end is asked first.
+        seen% = SwEndPeak%(az!, el!, Setting.MinSignal / SWFAINTSHARE, row% = 1)
+        IF seen% THEN
+            margin! = SWHIGHMARGIN
+        ELSE
+            seen% = SwTrendPeak%(az!, el!, Setting.MinSignal / SWFAINTSHARE)
+        END IF
+    END IF
+    SwRowPeak% = seen%
+END FUNCTION
 
 ' The segment of the current sweep that reading k% belongs to.
 FUNCTION SwSegmentOf% (k%)

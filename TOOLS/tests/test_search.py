@@ -306,6 +306,31 @@ def test_an_elevation_sweep_starting_just_above_the_point_keeps_its_rise(program
     assert run.verdict.success, run.verdict.text()
 
 
+def farthest_azimuth(run) -> float:
+    """The largest azimuth (degrees) the hand reached at the end of any move."""
+    best = -180.0
+    for entry in run.bench.robot.trace:
+        if entry.kind == "move" and entry.end is not None:
+            x, y, _ = run.bench.robot.pose(entry.end).tip
+            best = max(best, math.degrees(math.atan2(y, x)))
+    return best
+
+
+def test_a_row_whose_light_only_falls_after_the_move_passed_the_point_stops(program):
+    """Dim room, a point at azimuth -72, elevation -5.  The move from home
+    to the first row's start (azimuth -88) passed 8 degrees from it: the
+    light rose by about 950 counts and had fallen by a third when the move
+    ended, short of the 40 % that lets the move stand for the row.  The
+    slow cell still glowed as the row began, so the row's light only fell
+    from its start, nothing in it could rise and fall, and it ran on to
+    azimuth 88 before the hand came all the way back (42 s).  Such a row
+    now stops once its light has fallen by MINSIGNAL, and the move's peak
+    is the row's."""
+    run = search_at(program, "dim", 108, [5.387219099789965, -16.580155534579664, 6.154774501915982])
+    assert run.verdict.success, run.verdict.text()
+    assert farthest_azimuth(run) < 0.0
+
+
 def test_a_climb_sweep_that_falls_from_its_start_is_moved_back(program):
     """Worn bench, a point at azimuth 53.3, elevation -8.7: first light's
     estimate was 12 degrees too far, so the first climb sweep started on
