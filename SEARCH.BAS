@@ -338,6 +338,7 @@ DECLARE SUB SwInit (searchStart!, blockReads%, blockSec!, dark!)
 DECLARE SUB SwLocate (az!, el!)
 DECLARE SUB SwPeak (az!, el!, strict%)
 DECLARE SUB SwShow (phase$)
+DECLARE SUB SwTakePeak (k%, rise!, az!, el!)
 '==== LIB/MAIN.BAS: heading and DECLAREs ====
 ' MAIN.BAS - SEARCH.BAS's main program: Lab 1's search for the unknown
 ' point at the end of the TeachMover's reach.
@@ -2775,7 +2776,7 @@ END SUB
 ' SKSTEPSPAN and its latest lies MINSIGNAL below it: its light has only
 ' fallen since it began.
 FUNCTION SwFellFromStart% ()
-    DIM k%, top!, last%
+    DIM k%, top!
     SwFellFromStart% = 0
     IF Sweep.Count <= SKSTEPSPAN THEN EXIT FUNCTION
     FOR k% = 1 TO SKSTEPSPAN
@@ -2806,10 +2807,7 @@ FUNCTION SwEndPeak% (az!, el!, least!, fromStart%)
     edge% = SwTrendHalfWidth% + SWTRENDSMOOTH
     k% = SkEndPeak%(SwReading(), 1, Sweep.Count, edge%, 2 * edge%, least!, fromStart%, rise!)
     IF k% = 0 THEN EXIT FUNCTION
-    Sweep.TopAt = k%
-    Sweep.Top = SwReading(k%)
-    Sweep.FloorBefore = Sweep.Top - rise!
-    SwLocate az!, el!
+    SwTakePeak k%, rise!, az!, el!
     SwEndPeak% = -1
 END FUNCTION
 
@@ -2911,7 +2909,8 @@ FUNCTION SwFirstLight% (row%, found%, az!, el!)
     END IF
     IF fell% THEN
         ' The row's light only fell from its start: the move passed the
-        ' point, and the cell still glowed from it as the row began.
+        ' point, and the cell still glowed from it as the row began.  The
+        ' move's rise counts as the row's, so the look may follow.
         az! = passedAz!
         Sweep.FloorBefore = Sweep.Top - passedRise!
         seen% = -1
@@ -3428,10 +3427,7 @@ FUNCTION SwTrendPeak% (az!, el!, least!)
     IF Sweep.Count = 0 OR Sweep.Segments = 0 THEN EXIT FUNCTION
     k% = SkDetrendedPeak%(SwReading(), 1, Sweep.Count, SwTrendHalfWidth%, SWTRENDSMOOTH, Setting.MinSignal / 2, height!)
     IF height! < least! THEN EXIT FUNCTION
-    Sweep.TopAt = k%
-    Sweep.Top = SwReading(k%)
-    Sweep.FloorBefore = Sweep.Top - height!
-    SwLocate az!, el!
+    SwTakePeak k%, height!, az!, el!
     SwTrendPeak% = -1
 END FUNCTION
 
@@ -3470,6 +3466,15 @@ FUNCTION SwSweepTo% (az!, el!, radius!, tilt!, sp%, segmentDeg!, stopEarly%)
     NEXT k%
     SwSweepTo% = ROBOK
 END FUNCTION
+
+' Takes reading k%, standing rise! above the readings around it, for the
+' current sweep's peak (Top, TopAt, FloorBefore) and locates it (SwLocate).
+SUB SwTakePeak (k%, rise!, az!, el!)
+    Sweep.TopAt = k%
+    Sweep.Top = SwReading(k%)
+    Sweep.FloorBefore = Sweep.Top - rise!
+    SwLocate az!, el!
+END SUB
 
 ' The registers of shell pose (az!, el!, radius!), the hand pointing along
 ' the radius.  SWUNREACHABLE (with KINEMAT's reason) if the arm cannot.

@@ -73,6 +73,7 @@ DECLARE SUB SwInit (searchStart!, blockReads%, blockSec!, dark!)
 DECLARE SUB SwLocate (az!, el!)
 DECLARE SUB SwPeak (az!, el!, strict%)
 DECLARE SUB SwShow (phase$)
+DECLARE SUB SwTakePeak (k%, rise!, az!, el!)
 
 CONST SWMAXREADINGS = 2500
 CONST SWMAXSEGMENTS = 40
@@ -335,7 +336,7 @@ END SUB
 ' SKSTEPSPAN and its latest lies MINSIGNAL below it: its light has only
 ' fallen since it began.
 FUNCTION SwFellFromStart% ()
-    DIM k%, top!, last%
+    DIM k%, top!
     SwFellFromStart% = 0
     IF Sweep.Count <= SKSTEPSPAN THEN EXIT FUNCTION
     FOR k% = 1 TO SKSTEPSPAN
@@ -366,10 +367,7 @@ FUNCTION SwEndPeak% (az!, el!, least!, fromStart%)
     edge% = SwTrendHalfWidth% + SWTRENDSMOOTH
     k% = SkEndPeak%(SwReading(), 1, Sweep.Count, edge%, 2 * edge%, least!, fromStart%, rise!)
     IF k% = 0 THEN EXIT FUNCTION
-    Sweep.TopAt = k%
-    Sweep.Top = SwReading(k%)
-    Sweep.FloorBefore = Sweep.Top - rise!
-    SwLocate az!, el!
+    SwTakePeak k%, rise!, az!, el!
     SwEndPeak% = -1
 END FUNCTION
 
@@ -471,7 +469,8 @@ FUNCTION SwFirstLight% (row%, found%, az!, el!)
     END IF
     IF fell% THEN
         ' The row's light only fell from its start: the move passed the
-        ' point, and the cell still glowed from it as the row began.
+        ' point, and the cell still glowed from it as the row began.  The
+        ' move's rise counts as the row's, so the look may follow.
         az! = passedAz!
         Sweep.FloorBefore = Sweep.Top - passedRise!
         seen% = -1
@@ -988,10 +987,7 @@ FUNCTION SwTrendPeak% (az!, el!, least!)
     IF Sweep.Count = 0 OR Sweep.Segments = 0 THEN EXIT FUNCTION
     k% = SkDetrendedPeak%(SwReading(), 1, Sweep.Count, SwTrendHalfWidth%, SWTRENDSMOOTH, Setting.MinSignal / 2, height!)
     IF height! < least! THEN EXIT FUNCTION
-    Sweep.TopAt = k%
-    Sweep.Top = SwReading(k%)
-    Sweep.FloorBefore = Sweep.Top - height!
-    SwLocate az!, el!
+    SwTakePeak k%, height!, az!, el!
     SwTrendPeak% = -1
 END FUNCTION
 
@@ -1030,6 +1026,15 @@ FUNCTION SwSweepTo% (az!, el!, radius!, tilt!, sp%, segmentDeg!, stopEarly%)
     NEXT k%
     SwSweepTo% = ROBOK
 END FUNCTION
+
+' Takes reading k%, standing rise! above the readings around it, for the
+' current sweep's peak (Top, TopAt, FloorBefore) and locates it (SwLocate).
+SUB SwTakePeak (k%, rise!, az!, el!)
+    Sweep.TopAt = k%
+    Sweep.Top = SwReading(k%)
+    Sweep.FloorBefore = Sweep.Top - rise!
+    SwLocate az!, el!
+END SUB
 
 ' The registers of shell pose (az!, el!, radius!), the hand pointing along
 ' the radius.  SWUNREACHABLE (with KINEMAT's reason) if the arm cannot.
