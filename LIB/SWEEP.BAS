@@ -334,7 +334,9 @@ END SUB
 
 ' True when the current sweep's highest reading is among its first
 ' SKSTEPSPAN and its latest lies MINSIGNAL below it: its light has only
-' fallen since it began.
+' fallen since it began, and is still low.  (SkEndPeak% from the start
+' asks for the lowest reading instead of the latest, and so also fires
+' on a row whose light dipped and is rising again towards the point.)
 FUNCTION SwFellFromStart% ()
     DIM k%, top!
     SwFellFromStart% = 0
