@@ -13,7 +13,10 @@ Errors (QBasic 1.1 rejects these or lacks them; QBASIC11-FACTS.md sections 1-2):
 * anything the parser refuses (COMMAND$, syntax errors, unmatched blocks ...).
 
 Warnings (QBasic runs it, QB64 behaves differently or not at all, section 6):
-DEF FN, ON ERROR RESUME NEXT, ON COM, FRE, TIME$ and DATE$ statements.
+DEF FN, ON ERROR RESUME NEXT, ON COM, FRE, TIME$ and DATE$ statements, and
+names made of a keyword and a type suffix (``WINDOW%``: the help's INPUT
+example has ``NAME$``, but QB64-PE 4.6 refuses ``WINDOW%``, ``LEN%``,
+``PRINT%``, ``TIMER!`` and the like with "Name already in use").
 
 Messages are ``FILE:LINE:COL: message`` (warnings say ``warning:``).
 """
@@ -28,7 +31,7 @@ from typing import Iterable
 from . import ast as A
 from .compiler import Compiler
 from .errors import BasicSyntaxError, ExpressionTooComplex
-from .lexer import split_lines, tokenize_line
+from .lexer import KEYWORDS, SUFFIXES, split_lines, tokenize_line
 from .parser import parse
 
 MAX_LINE = 255
@@ -202,7 +205,19 @@ def warnings(tree: A.Program, filename: str) -> list[Finding]:
             warn(n, "FRE: QB64 does not support it")
         elif isinstance(n, A.Command) and n.keyword in ("TIME$", "DATE$"):
             warn(n, f"{n.keyword} statement sets the PC clock; QB64 ignores it")
+        elif isinstance(n, (A.Name, A.DimItem)):
+            check_keyword_name(n, n.name, warn)
+    for p in tree.procedures:
+        for param in p.params:
+            check_keyword_name(param, param.name, warn)
     return out
+
+
+def check_keyword_name(node, name: str, warn) -> None:
+    """A variable or parameter named after a keyword plus a type suffix."""
+    if len(name) > 1 and name[-1] in SUFFIXES and name[:-1] in KEYWORDS and name not in KEYWORDS:
+        warn(node, f"{name}: a keyword with a type suffix; QB64-PE refuses it "
+                   f"(Name already in use)")
 
 
 def lint_file(path: str) -> list[Finding]:

@@ -60,11 +60,25 @@ def test_lf_only_line_ends_are_errors() -> None:
 @pytest.mark.parametrize("line, word", [
     ("DEF FNa (x) = x", "DEF FN"), ("ON ERROR RESUME NEXT", "ON ERROR RESUME NEXT"),
     ("ON COM(2) GOSUB h", "ON COM"), ("PRINT FRE(0)", "FRE"), ('TIME$ = "10:00"', "TIME$"),
-    ('DATE$ = "01-01-1995"', "DATE$")])
+    ('DATE$ = "01-01-1995"', "DATE$"), ("window% = 3", "WINDOW%"), ("PRINT LEN% + 1", "LEN%"),
+    ("DIM timer! AS SINGLE", "TIMER!")])
 def test_warnings(line, word) -> None:
     found = lint_text(crlf(line, "h: RETURN"), "T.BAS")
     assert len(found) == 1 and found[0].warning and word in found[0].message
     assert str(found[0]).startswith(f"T.BAS:1:{found[0].col}: warning: ")
+
+
+def test_a_keyword_suffixed_parameter_is_warned_about() -> None:
+    """QB64-PE would not compile TSEEKER with SkEndPeak%'s parameter window%."""
+    found = lint_text(crlf("DECLARE FUNCTION f% (window%)", "FUNCTION f% (window%)",
+                           "f% = 1", "END FUNCTION"), "T.BAS")
+    assert [f.warning for f in found] == [True] and "WINDOW%" in found[0].message
+    assert found[0].line == 2
+
+
+def test_keywords_and_suffixed_functions_are_not_names() -> None:
+    """LEFT$ and TIMER are QBasic's own words, and count% is no keyword."""
+    assert lint_text(crlf("count% = LEN(LEFT$(\"ab\", 1)) + TIMER"), "T.BAS") == []
 
 
 def test_exit_status(tmp_path, capsys) -> None:
