@@ -311,6 +311,7 @@ DECLARE FUNCTION SwBlock% (value!)
 DECLARE FUNCTION SwCentred% (alongAzimuth%, az!, el!, radius!, halfWidth!, sp%)
 DECLARE FUNCTION SwClimb% (az!, el!, confirmed%)
 DECLARE FUNCTION SwEndPeak% (az!, el!, least!, fromStart%)
+DECLARE FUNCTION SwFallShare! (rise!)
 DECLARE FUNCTION SwFellFromStart% ()
 DECLARE FUNCTION SwFineSweep% (alongAzimuth%, pattern%, az!, el!)
 DECLARE FUNCTION SwFirstLight% (row%, found%, az!, el!)
@@ -320,10 +321,12 @@ DECLARE FUNCTION SwLine% (fromAz!, fromEl!, toAz!, toEl!, radius!, sp%, az!, el!
 DECLARE FUNCTION SwLook% (peakAz!, el!, highEl!, lowEl!, looked%)
 DECLARE FUNCTION SwMessage$ ()
 DECLARE FUNCTION SwPassedClean% ()
+DECLARE FUNCTION SwPassedUnder% ()
 DECLARE FUNCTION SwRowPeak% (row%, az!, el!, margin!)
 DECLARE FUNCTION SwSegmentOf% (k%)
 DECLARE FUNCTION SwMove% (az!, el!, radius!, tilt!, sp%, sampling%)
 DECLARE FUNCTION SwStandsOut% ()
+DECLARE FUNCTION SwStepNear% (k%)
 DECLARE FUNCTION SwSweepTo% (az!, el!, radius!, tilt!, sp%, segmentDeg!, stopEarly%)
 DECLARE FUNCTION SwTopInside% ()
 DECLARE FUNCTION SwTrendHalfWidth% ()
@@ -735,6 +738,9 @@ CONST SWSENSORFAIL = 102
 ' by this share of its rise.
 CONST SWSEGMENTDEG = 12
 CONST SWDROPSHARE = .4
+' A lamp switched on after a sweep's peak is looked for up to this many
+' readings (about 0.5 s) before the top that its step made.
+CONST SWSTEPBACK = 72
 ' Readings on each side averaged when locating a peak.
 CONST SWSMOOTH = 1
 ' Readings either side of the brightest one searched for the peak.
@@ -846,6 +852,10 @@ TYPE SweepRecord
     Dark AS SINGLE
     Best AS SINGLE
     FallStop AS INTEGER
+    BrightRow AS INTEGER
+    StepJump AS SINGLE
+    CleanTop AS SINGLE
+    CleanFloor AS SINGLE
 END TYPE
 
 DIM SHARED Sweep AS SweepRecord
@@ -2675,6 +2685,7 @@ SUB SwBegin
     Sweep.Lowest = SWFULLSCALE
     Sweep.FloorBefore = 0
     Sweep.Latest = 0
+    Sweep.StepJump = 0
 END SUB
 
 ' One reading: the mean of Sweep.BlockReads conversions.  A clipped
@@ -2813,6 +2824,22 @@ FUNCTION SwEndPeak% (az!, el!, least!, fromStart%)
     SwEndPeak% = -1
 END FUNCTION
 
+' The share of a sweep's rise (rise!) its light must fall back by to have
+' passed its peak: SWDROPSHARE, but in a row in a bright room
+' (Sweep.BrightRow) never more than MINSIGNAL.  There the aged cell
+' forgets light in 500 ms and the room light drifts by 20 counts a second,
+' so a bump of 160 counts took most of the row to fall back by 40 %, and
+' the hand then came all the way back.  This changes only rises of more
+' than 2.5 times MINSIGNAL, and the room light's own humps along a row
+' stand out by 30-44 counts.  In a room that is not bright the look up
+' and down follows the row, and a slow cell must forget the peak first.
+FUNCTION SwFallShare! (rise!)
+    SwFallShare! = SWDROPSHARE
+    IF Sweep.BrightRow AND rise! > 0 THEN
+        IF Setting.MinSignal < SWDROPSHARE * rise! THEN SwFallShare! = Setting.MinSignal / rise!
+    END IF
+END FUNCTION
+
 ' One sweep of the second climb shell, along azimuth upwards when
 ' alongAzimuth%, else along elevation downwards, with only the LEDs of
 ' pattern% lit: a pair on a line through the point across the sweep (for
@@ -2901,8 +2928,10 @@ FUNCTION SwFirstLight% (row%, found%, az!, el!)
         END IF
         SwBegin
         Sweep.FallStop = fell%
+        Sweep.BrightRow = Sweep.Dark >= SWLOOKDARK
         status% = SwSweepTo%(toAz!, rowEl!, Setting.ScanRadius, 0, ROBAUTOSPEED, SWSEGMENTDEG, -1)
         Sweep.FallStop = 0
+        Sweep.BrightRow = 0
         IF status% <> ROBOK THEN
             SwFirstLight% = status%
             EXIT FUNCTION
@@ -3022,6 +3051,26 @@ FUNCTION SwStandsOut% ()
         IF k% > Sweep.TopAt AND SwReading(k%) < lowestAfter! THEN lowestAfter! = SwReading(k%)
     NEXT k%
     IF Sweep.Top - lowestBefore! >= Setting.MinSignal OR Sweep.Top - lowestAfter! >= Setting.MinSignal THEN SwStandsOut% = -1
+END FUNCTION
+
+' Of the readings within SKSTEPSPAN of reading k%, the one where a step
+' of room light (SkIsStep%) rises most, the place SkRemoveSteps would
+' take for it; k% itself if none qualifies.
+FUNCTION SwStepNear% (k%)
+    DIM j%, best%, jump!, bestJump!
+    best% = k%
+    FOR j% = k% - SKSTEPSPAN TO k% + SKSTEPSPAN
+        IF j% > 3 * SKSTEPSPAN AND j% + 3 * SKSTEPSPAN <= Sweep.Count THEN
+            jump! = SwReading(j%) - SwReading(j% - SKSTEPSPAN)
+            IF jump! > bestJump! THEN
+                IF SkIsStep%(SwReading(), j%, jump!, Setting.MinSignal) THEN
+                    best% = j%
+                    bestJump! = jump!
+                END IF
+            END IF
+        END IF
+    NEXT j%
+    SwStepNear% = best%
 END FUNCTION
 
 ' True when the current sweep's top reading lies more than SWEDGE readings
@@ -3255,8 +3304,15 @@ END FUNCTION
 ' as the hand tilts down towards the darker table is a rise and a fall
 ' that is no peak at all.  Only a step within the rise can matter, so the
 ' readings are cleaned (a copy, by SkRemoveSteps) only if one is there.
+' A lamp switched on after the peak is the opposite case: every reading
+' after its step stands above the peak, so the light as read never falls
+' back.  Its step lies just before the sweep's new top; once found, the
+' light under it (StepJump, CleanTop, CleanFloor) is judged instead, at
+' this and every later segment, without copying the readings again (a
+' copy and a cleaning of 1000 readings cost the emulated PC about 0.25 s
+' while the arm stands still).
 FUNCTION SwPassedClean% ()
-    DIM k%, jump!, stepped%, steps%, top!, floorBefore!
+    DIM k%, jump!, stepped%, steps%, top!, floorBefore!, least%, passed%
     SwPassedClean% = 0
     IF Sweep.FallStop THEN
         IF SwFellFromStart% THEN
@@ -3264,10 +3320,25 @@ FUNCTION SwPassedClean% ()
             EXIT FUNCTION
         END IF
     END IF
-    IF NOT SkPeakPassed%(Sweep.Top, Sweep.FloorBefore, Sweep.Latest, Setting.MinSignal, SWDROPSHARE) THEN EXIT FUNCTION
-    ' Back from the top to the lowest reading before it.
+    IF Sweep.StepJump > 0 THEN
+        SwPassedClean% = SwPassedUnder%
+        EXIT FUNCTION
+    END IF
+    passed% = SkPeakPassed%(Sweep.Top, Sweep.FloorBefore, Sweep.Latest, Setting.MinSignal, SwFallShare!(Sweep.Top - Sweep.FloorBefore))
+    IF passed% THEN
+        ' Back from the top to the lowest reading before it.
+        least% = 1
+    ELSE
+        ' Back from a top in the newest segment, if it stands MINSIGNAL
+        ' above the reading SWSTEPBACK before it (else no step is there).
+        IF Sweep.Segments = 0 THEN EXIT FUNCTION
+        IF Sweep.TopAt < SegFirst(Sweep.Segments) THEN EXIT FUNCTION
+        least% = Sweep.TopAt - SWSTEPBACK
+        IF least% < 1 THEN least% = 1
+        IF Sweep.Top - SwReading(least%) <= Setting.MinSignal THEN EXIT FUNCTION
+    END IF
     k% = Sweep.TopAt
-    DO WHILE k% > 3 * SKSTEPSPAN AND NOT stepped%
+    DO WHILE k% > 3 * SKSTEPSPAN AND k% >= least% AND NOT stepped%
         IF SwReading(k%) <= Sweep.FloorBefore THEN EXIT DO
         jump! = SwReading(k%) - SwReading(k% - SKSTEPSPAN)
         IF jump! > Setting.MinSignal AND k% + 3 * SKSTEPSPAN <= Sweep.Count THEN
@@ -3276,7 +3347,18 @@ FUNCTION SwPassedClean% ()
         k% = k% - 1
     LOOP
     IF NOT stepped% THEN
-        SwPassedClean% = -1
+        SwPassedClean% = passed%
+        EXIT FUNCTION
+    END IF
+    IF NOT passed% THEN
+        ' The step, where it rises most (as SkRemoveSteps takes it): the
+        ' light's largest rise before it, and its height.
+        k% = SwStepNear%(k% + 1)
+        SkLargestRise SwReading(), 1, k% - SKSTEPSPAN, top!, floorBefore!
+        Sweep.CleanTop = top!
+        Sweep.CleanFloor = floorBefore!
+        Sweep.StepJump = SwReading(k% + 2 * SKSTEPSPAN) - SwReading(k% - SKSTEPSPAN)
+        SwPassedClean% = SwPassedUnder%
         EXIT FUNCTION
     END IF
     DIM clean!(1 TO Sweep.Count)
@@ -3285,7 +3367,14 @@ FUNCTION SwPassedClean% ()
     NEXT k%
     SkRemoveSteps clean!(), 1, Sweep.Count, Setting.MinSignal, steps%
     SkLargestRise clean!(), 1, Sweep.Count, top!, floorBefore!
-    SwPassedClean% = SkPeakPassed%(top!, floorBefore!, clean!(Sweep.Count), Setting.MinSignal, SWDROPSHARE)
+    SwPassedClean% = SkPeakPassed%(top!, floorBefore!, clean!(Sweep.Count), Setting.MinSignal, SwFallShare!(top! - floorBefore!))
+END FUNCTION
+
+' SwPassedClean% after a lamp's step that came after the peak: the light
+' under the step (every reading since, StepJump lower) has passed its top.
+FUNCTION SwPassedUnder% ()
+    IF Sweep.Top - Sweep.StepJump > Sweep.CleanTop THEN Sweep.CleanTop = Sweep.Top - Sweep.StepJump
+    SwPassedUnder% = SkPeakPassed%(Sweep.CleanTop, Sweep.CleanFloor, Sweep.Latest - Sweep.StepJump, Setting.MinSignal, SwFallShare!(Sweep.CleanTop - Sweep.CleanFloor))
 END FUNCTION
 
 ' A first-light sweep's peak: its steps of room light taken out of its

@@ -331,6 +331,20 @@ def test_a_row_whose_light_only_falls_after_the_move_passed_the_point_stops(prog
     assert farthest_azimuth(run) < 0.0
 
 
+def test_a_lamp_switched_on_after_the_rows_peak_does_not_keep_the_row_going(program):
+    """Worn bench, a point at azimuth -20, elevation 18.8, on the first
+    row.  The row's light rose 160 counts at the point and was falling
+    when the room's lamp came on (the scenario switches it at 15 s, as the
+    row passed azimuth 3).  Every reading after that stood above the
+    LEDs' peak, so the light never fell back from its top, and the row ran
+    on to azimuth 88 before the hand came back (41 s).  The row now sees
+    that its top is a step's, measures the light under the step, and stops
+    once that has fallen back."""
+    run = search_at(program, "worn", 5, [15.56913295240033, -5.666700968006799, 13.31387959133606])
+    assert run.verdict.success, run.verdict.text()
+    assert farthest_azimuth(run) < 30.0
+
+
 def test_a_climb_sweep_that_falls_from_its_start_is_moved_back(program):
     """Worn bench, a point at azimuth 53.3, elevation -8.7: first light's
     estimate was 12 degrees too far, so the first climb sweep started on
