@@ -2827,12 +2827,12 @@ END FUNCTION
 ' The share of a sweep's rise (rise!) its light must fall back by to have
 ' passed its peak: SWDROPSHARE, but in a row in a bright room
 ' (Sweep.BrightRow) never more than MINSIGNAL.  There the aged cell
-' forgets light in 500 ms and the room light drifts by 20 counts a second,
-' so a bump of 160 counts took most of the row to fall back by 40 %, and
-' the hand then came all the way back.  This changes only rises of more
-' than 2.5 times MINSIGNAL, and the room light's own humps along a row
-' stand out by 30-44 counts.  In a room that is not bright the look up
-' and down follows the row, and a slow cell must forget the peak first.
+' forgets light in 500 ms and the room light drifts meanwhile, so a bump
+' of 160 counts took most of the row to fall back by 40 %, and the hand
+' then came all the way back.  This changes only rises of more than 2.5
+' times MINSIGNAL, and the room light's own humps along a row stand out
+' by 30-44 counts.  In a room that is not bright the look up and down
+' follows the row, and a slow cell must forget the peak first.
 FUNCTION SwFallShare! (rise!)
     SwFallShare! = SWDROPSHARE
     IF Sweep.BrightRow AND rise! > 0 THEN
