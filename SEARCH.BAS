@@ -331,6 +331,7 @@ DECLARE FUNCTION SwSweepTo% (az!, el!, radius!, tilt!, sp%, segmentDeg!, stopEar
 DECLARE FUNCTION SwTopInside% ()
 DECLARE FUNCTION SwTrendHalfWidth% ()
 DECLARE FUNCTION SwTrendPeak% (az!, el!, least!)
+DECLARE FUNCTION SwTrendPassed% ()
 DECLARE FUNCTION SwTargetFor% (az!, el!, radius!, target AS ANY)
 DECLARE FUNCTION SwTilted% (tilt!, target AS ANY)
 DECLARE FUNCTION SwTiltLimit! (az!, el!, tilt!)
@@ -751,6 +752,12 @@ CONST SWPEAKWINDOW = 12
 ' over this many neighbours either side.
 CONST SWTRENDDEG = 25
 CONST SWTRENDSMOOTH = 3
+' During a row in a bright room the second look is worked out as the row
+' goes, at every SWTRENDSTRIDE-th reading, and the row stops once a bump
+' of MINSIGNAL / SWTRENDSTOP lies SWTRENDDEG and half as much again
+' behind the hand (SwTrendPassed%).
+CONST SWTRENDSTRIDE = 6
+CONST SWTRENDSTOP = 4
 ' In a bright room (SWLOOKDARK) the room light drifts (on the bright
 ' benches by 15 % over 20 s), and over a row of 10 s that makes a hump of
 ' up to 44 counts of prominence, more than a faint LED bump.  There a
@@ -856,6 +863,11 @@ TYPE SweepRecord
     StepJump AS SINGLE
     CleanTop AS SINGLE
     CleanFloor AS SINGLE
+    TrendNext AS INTEGER
+    TrendAt AS INTEGER
+    TrendBest AS SINGLE
+    StepSeen AS INTEGER
+    StepScanned AS INTEGER
 END TYPE
 
 DIM SHARED Sweep AS SweepRecord
@@ -2686,6 +2698,11 @@ SUB SwBegin
     Sweep.FloorBefore = 0
     Sweep.Latest = 0
     Sweep.StepJump = 0
+    Sweep.TrendNext = 0
+    Sweep.TrendAt = 0
+    Sweep.TrendBest = 0
+    Sweep.StepSeen = 0
+    Sweep.StepScanned = 0
 END SUB
 
 ' One reading: the mean of Sweep.BlockReads conversions.  A clipped
@@ -3324,6 +3341,12 @@ FUNCTION SwPassedClean% ()
         SwPassedClean% = SwPassedUnder%
         EXIT FUNCTION
     END IF
+    IF Sweep.BrightRow THEN
+        IF SwTrendPassed% THEN
+            SwPassedClean% = -1
+            EXIT FUNCTION
+        END IF
+    END IF
     passed% = SkPeakPassed%(Sweep.Top, Sweep.FloorBefore, Sweep.Latest, Setting.MinSignal, SwFallShare!(Sweep.Top - Sweep.FloorBefore))
     IF passed% THEN
         ' Back from the top to the lowest reading before it.
@@ -3520,6 +3543,57 @@ FUNCTION SwTrendPeak% (az!, el!, least!)
     IF height! < least! THEN EXIT FUNCTION
     SwTakePeak k%, height!, az!, el!
     SwTrendPeak% = -1
+END FUNCTION
+
+' True when the second look, worked out on the row's newest readings as it
+' goes (only in a bright room, Sweep.BrightRow), has seen a bump of
+' MINSIGNAL / SWTRENDSTOP, and the row has passed its window's end by half
+' of SWTRENDDEG more.  In a bright room a faint LED bump never rises the
+' MINSIGNAL an early stop needs (SkPeakPassed%), so the row ran on to 88
+' and the hand came back (up to 7 s for a point at azimuth -60).  The
+' bump's height at reading k% is that of SkDetrendedPeak%: the smoothed
+' reading above the straight line through the smoothed readings
+' SwTrendHalfWidth% either side, worked out for every SWTRENDSTRIDE-th k%
+' once the readings to its window's end (and SKSTEPSPAN beyond) are in.
+' A window is passed over if a step of room light (a change of more than
+' MINSIGNAL / 2 over SKSTEPSPAN readings) lies at or after its start; only
+' the latest step is kept (StepSeen), so that costs a few statements a
+' reading, and the whole look a few ms a segment.  The row's peak is then
+' chosen as before (SwRowPeak%), over the readings so far.
+FUNCTION SwTrendPassed% ()
+    DIM hw%, k%, j%, height!, centre!, before!, after!, firstK%
+    SwTrendPassed% = 0
+    hw% = SwTrendHalfWidth%
+    IF hw% <= SKSTEPSPAN THEN EXIT FUNCTION
+    ' Steps of room light in the newest readings: the latest is kept.
+    firstK% = Sweep.StepScanned + 1
+    IF firstK% <= SKSTEPSPAN THEN firstK% = SKSTEPSPAN + 1
+    FOR k% = firstK% TO Sweep.Count
+        IF ABS(SwReading(k%) - SwReading(k% - SKSTEPSPAN)) > Setting.MinSignal / 2 THEN Sweep.StepSeen = k%
+    NEXT k%
+    Sweep.StepScanned = Sweep.Count
+    IF Sweep.TrendNext = 0 THEN Sweep.TrendNext = hw% + SWTRENDSMOOTH + 1
+    k% = Sweep.TrendNext
+    DO WHILE k% + hw% + SWTRENDSMOOTH + SKSTEPSPAN <= Sweep.Count
+        IF Sweep.StepSeen < k% - hw% - SWTRENDSMOOTH - 1 THEN
+            centre! = 0
+            before! = 0
+            after! = 0
+            FOR j% = -SWTRENDSMOOTH TO SWTRENDSMOOTH
+                centre! = centre! + SwReading(k% + j%)
+                before! = before! + SwReading(k% - hw% + j%)
+                after! = after! + SwReading(k% + hw% + j%)
+            NEXT j%
+            height! = (2 * centre! - before! - after!) / (2 * (2 * SWTRENDSMOOTH + 1))
+            IF height! > Sweep.TrendBest THEN
+                Sweep.TrendBest = height!
+                Sweep.TrendAt = k%
+            END IF
+        END IF
+        k% = k% + SWTRENDSTRIDE
+    LOOP
+    Sweep.TrendNext = k%
+    IF Sweep.TrendBest >= Setting.MinSignal / SWTRENDSTOP AND k% - Sweep.TrendAt >= hw% / 2 THEN SwTrendPassed% = -1
 END FUNCTION
 
 ' The status block for phase$.

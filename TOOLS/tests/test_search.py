@@ -345,6 +345,19 @@ def test_a_lamp_switched_on_after_the_rows_peak_does_not_keep_the_row_going(prog
     assert farthest_azimuth(run) < 30.0
 
 
+def test_a_bright_row_stops_once_its_faint_bump_is_passed(program):
+    """Bright lab, a point at azimuth -60, elevation -8.7, 28 degrees below
+    the first row.  There it adds a bump of about 20 counts to 50 lux of
+    drifting room light, never the MINSIGNAL an early stop needs, so the
+    row ran on to azimuth 88, and the hand came back 148 degrees (34 s).
+    The second look now goes along with a bright row, which stops once a
+    bump of MINSIGNAL / 4 has been passed."""
+    run = search_at(program, "bright-flicker", 1, [8.649323242972885, -14.981067307915442, 5.032958301371843])
+    assert run.verdict.success, run.verdict.text()
+    assert farthest_azimuth(run) < 0.0
+    assert "to row 2" not in run.transcript
+
+
 def test_a_climb_sweep_that_falls_from_its_start_is_moved_back(program):
     """Worn bench, a point at azimuth 53.3, elevation -8.7: first light's
     estimate was 12 degrees too far, so the first climb sweep started on
