@@ -92,6 +92,7 @@ DECLARE SUB SkRemoveSteps (values!(), first%, last%, minJump!, steps%)
 DECLARE FUNCTION SkSightElevation! (across!, up!, pitch!, reach!)
 DECLARE FUNCTION SkSmoothed! (values!(), first%, last%, k%, halfWidth%)
 DECLARE FUNCTION SkSplitShare! (baseSteps&, otherSteps&, slowRate!, fastRate!, extraSec!)
+DECLARE FUNCTION SkTrendHeight! (values!(), k%, halfWidth%, smooth%)
 '==== LIB/SERLINE.BAS: heading and DECLAREs ====
 ' SERLINE.BAS - time-outs that survive midnight, and CR-terminated replies
 ' read from a COM port without ever blocking.
@@ -1346,6 +1347,22 @@ FUNCTION SkDetrendedPeak% (values!(), first%, last%, halfWidth%, smooth%, maxSte
         END IF
     NEXT k%
     SkDetrendedPeak% = best%
+END FUNCTION
+
+' The height SkDetrendedPeak% measures at reading k% alone: reading k%
+' above the straight line through the readings halfWidth% before and
+' after it, all three averaged over smooth% neighbours each side.  For a
+' sweep still being read (SwTrendPassed%), where the running sums of the
+' whole sweep would cost too much at every segment.  The readings k% -
+' halfWidth% - smooth% to k% + halfWidth% + smooth% must exist.
+FUNCTION SkTrendHeight! (values!(), k%, halfWidth%, smooth%)
+    DIM j%, centre!, before!, after!
+    FOR j% = -smooth% TO smooth%
+        centre! = centre! + values!(k% + j%)
+        before! = before! + values!(k% - halfWidth% + j%)
+        after! = after! + values!(k% + halfWidth% + j%)
+    NEXT j%
+    SkTrendHeight! = (2 * centre! - before! - after!) / (2 * (2 * smooth% + 1))
 END FUNCTION
 
 ' Light rising steeply to an end of a series that ends before it falls:
@@ -3327,7 +3344,8 @@ END FUNCTION
 ' light under it (StepJump, CleanTop, CleanFloor) is judged instead, at
 ' this and every later segment, without copying the readings again (a
 ' copy and a cleaning of 1000 readings cost the emulated PC about 0.25 s
-' while the arm stands still).
+' while the arm stands still).  A row in a bright room has also passed its
+' peak once the second look along it says so (SwTrendPassed%).
 FUNCTION SwPassedClean% ()
     DIM k%, jump!, stepped%, steps%, top!, floorBefore!, least%, passed%
     SwPassedClean% = 0
@@ -3551,17 +3569,17 @@ END FUNCTION
 ' of SWTRENDDEG more.  In a bright room a faint LED bump never rises the
 ' MINSIGNAL an early stop needs (SkPeakPassed%), so the row ran on to 88
 ' and the hand came back (up to 7 s for a point at azimuth -60).  The
-' bump's height at reading k% is that of SkDetrendedPeak%: the smoothed
-' reading above the straight line through the smoothed readings
-' SwTrendHalfWidth% either side, worked out for every SWTRENDSTRIDE-th k%
-' once the readings to its window's end (and SKSTEPSPAN beyond) are in.
+' bump's height at reading k% is SkDetrendedPeak%'s (SkTrendHeight!: the
+' smoothed reading above the straight line through the smoothed readings
+' SwTrendHalfWidth% either side), for every SWTRENDSTRIDE-th k% once
+' the readings to its window's end (and SKSTEPSPAN beyond) are in.
 ' A window is passed over if a step of room light (a change of more than
 ' MINSIGNAL / 2 over SKSTEPSPAN readings) lies at or after its start; only
 ' the latest step is kept (StepSeen), so that costs a few statements a
 ' reading, and the whole look a few ms a segment.  The row's peak is then
 ' chosen as before (SwRowPeak%), over the readings so far.
 FUNCTION SwTrendPassed% ()
-    DIM hw%, k%, j%, height!, centre!, before!, after!, firstK%
+    DIM hw%, k%, height!, firstK%
     SwTrendPassed% = 0
     hw% = SwTrendHalfWidth%
     IF hw% <= SKSTEPSPAN THEN EXIT FUNCTION
@@ -3576,15 +3594,7 @@ FUNCTION SwTrendPassed% ()
     k% = Sweep.TrendNext
     DO WHILE k% + hw% + SWTRENDSMOOTH + SKSTEPSPAN <= Sweep.Count
         IF Sweep.StepSeen < k% - hw% - SWTRENDSMOOTH - 1 THEN
-            centre! = 0
-            before! = 0
-            after! = 0
-            FOR j% = -SWTRENDSMOOTH TO SWTRENDSMOOTH
-                centre! = centre! + SwReading(k% + j%)
-                before! = before! + SwReading(k% - hw% + j%)
-                after! = after! + SwReading(k% + hw% + j%)
-            NEXT j%
-            height! = (2 * centre! - before! - after!) / (2 * (2 * SWTRENDSMOOTH + 1))
+            height! = SkTrendHeight!(SwReading(), k%, hw%, SWTRENDSMOOTH)
             IF height! > Sweep.TrendBest THEN
                 Sweep.TrendBest = height!
                 Sweep.TrendAt = k%

@@ -31,6 +31,7 @@ DECLARE SUB SkRemoveSteps (values!(), first%, last%, minJump!, steps%)
 DECLARE FUNCTION SkSightElevation! (across!, up!, pitch!, reach!)
 DECLARE FUNCTION SkSmoothed! (values!(), first%, last%, k%, halfWidth%)
 DECLARE FUNCTION SkSplitShare! (baseSteps&, otherSteps&, slowRate!, fastRate!, extraSec!)
+DECLARE FUNCTION SkTrendHeight! (values!(), k%, halfWidth%, smooth%)
 
 CONST SKPI = 3.141592653589793#
 ' Readings apart that SkDetrendedPeak% and SkRemoveSteps compare when
@@ -127,6 +128,22 @@ FUNCTION SkDetrendedPeak% (values!(), first%, last%, halfWidth%, smooth%, maxSte
         END IF
     NEXT k%
     SkDetrendedPeak% = best%
+END FUNCTION
+
+' The height SkDetrendedPeak% measures at reading k% alone: reading k%
+' above the straight line through the readings halfWidth% before and
+' after it, all three averaged over smooth% neighbours each side.  For a
+' sweep still being read (SwTrendPassed%), where the running sums of the
+' whole sweep would cost too much at every segment.  The readings k% -
+' halfWidth% - smooth% to k% + halfWidth% + smooth% must exist.
+FUNCTION SkTrendHeight! (values!(), k%, halfWidth%, smooth%)
+    DIM j%, centre!, before!, after!
+    FOR j% = -smooth% TO smooth%
+        centre! = centre! + values!(k% + j%)
+        before! = before! + values!(k% - halfWidth% + j%)
+        after! = after! + values!(k% + halfWidth% + j%)
+    NEXT j%
+    SkTrendHeight! = (2 * centre! - before! - after!) / (2 * (2 * smooth% + 1))
 END FUNCTION
 
 ' Light rising steeply to an end of a series that ends before it falls:

@@ -37,6 +37,7 @@ DECLARE SUB SkRemoveSteps (values!(), first%, last%, minJump!, steps%)
 DECLARE FUNCTION SkSightElevation! (across!, up!, pitch!, reach!)
 DECLARE FUNCTION SkSmoothed! (values!(), first%, last%, k%, halfWidth%)
 DECLARE FUNCTION SkSplitShare! (baseSteps&, otherSteps&, slowRate!, fastRate!, extraSec!)
+DECLARE FUNCTION SkTrendHeight! (values!(), k%, halfWidth%, smooth%)
 '==== LIB/TESTKIT.BAS: heading and DECLAREs ====
 ' TESTKIT.BAS - the checks and the summary line shared by the BASIC unit
 ' tests in TESTS/ (SEARCH.BAS does not use it).
@@ -193,6 +194,22 @@ FUNCTION SkDetrendedPeak% (values!(), first%, last%, halfWidth%, smooth%, maxSte
         END IF
     NEXT k%
     SkDetrendedPeak% = best%
+END FUNCTION
+
+' The height SkDetrendedPeak% measures at reading k% alone: reading k%
+' above the straight line through the readings halfWidth% before and
+' after it, all three averaged over smooth% neighbours each side.  For a
+' sweep still being read (SwTrendPassed%), where the running sums of the
+' whole sweep would cost too much at every segment.  The readings k% -
+' halfWidth% - smooth% to k% + halfWidth% + smooth% must exist.
+FUNCTION SkTrendHeight! (values!(), k%, halfWidth%, smooth%)
+    DIM j%, centre!, before!, after!
+    FOR j% = -smooth% TO smooth%
+        centre! = centre! + values!(k% + j%)
+        before! = before! + values!(k% - halfWidth% + j%)
+        after! = after! + values!(k% + halfWidth% + j%)
+    NEXT j%
+    SkTrendHeight! = (2 * centre! - before! - after!) / (2 * (2 * smooth% + 1))
 END FUNCTION
 
 ' Light rising steeply to an end of a series that ends before it falls:
@@ -721,6 +738,19 @@ SUB TestDetrendedPeak
     k% = SkDetrendedPeak%(v!(), 1, LONGSAMPLES, 30, 2, 40, h!)
     Check (k% = 60), "the bump's middle: got" + STR$(k%)
     CheckNear CDBL(h!), 11.66#, .02#, "the bump's height above the slope"
+    ' SkTrendHeight! measures the same at that one reading.
+    CheckNear CDBL(SkTrendHeight!(v!(), 60, 30, 2)), 11.66#, .02#, "one reading's height"
+    ' On the slope alone every reading lies on its line: height 0.  A spike
+    ' of 35 at reading 60 on a flat 0, averaged over 60 +- 2, is 7 above it.
+    FOR k% = 1 TO LONGSAMPLES
+        v!(k%) = 1000 - 2 * k%
+    NEXT k%
+    CheckNear CDBL(SkTrendHeight!(v!(), 45, 20, 3)), 0#, .001#, "a reading on a slope"
+    FOR k% = 1 TO LONGSAMPLES
+        v!(k%) = 0
+    NEXT k%
+    v!(60) = 35
+    CheckNear CDBL(SkTrendHeight!(v!(), 60, 30, 2)), 7#, .001#, "a spike, smoothed"
     FOR k% = 1 TO LONGSAMPLES
         v!(k%) = 1000 - 2 * k%
         IF k% >= 60 THEN v!(k%) = v!(k%) + 100

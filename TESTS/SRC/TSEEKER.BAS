@@ -273,6 +273,19 @@ SUB TestDetrendedPeak
     k% = SkDetrendedPeak%(v!(), 1, LONGSAMPLES, 30, 2, 40, h!)
     Check (k% = 60), "the bump's middle: got" + STR$(k%)
     CheckNear CDBL(h!), 11.66#, .02#, "the bump's height above the slope"
+    ' SkTrendHeight! measures the same at that one reading.
+    CheckNear CDBL(SkTrendHeight!(v!(), 60, 30, 2)), 11.66#, .02#, "one reading's height"
+    ' On the slope alone every reading lies on its line: height 0.  A spike
+    ' of 35 at reading 60 on a flat 0, averaged over 60 +- 2, is 7 above it.
+    FOR k% = 1 TO LONGSAMPLES
+        v!(k%) = 1000 - 2 * k%
+    NEXT k%
+    CheckNear CDBL(SkTrendHeight!(v!(), 45, 20, 3)), 0#, .001#, "a reading on a slope"
+    FOR k% = 1 TO LONGSAMPLES
+        v!(k%) = 0
+    NEXT k%
+    v!(60) = 35
+    CheckNear CDBL(SkTrendHeight!(v!(), 60, 30, 2)), 7#, .001#, "a spike, smoothed"
     FOR k% = 1 TO LONGSAMPLES
         v!(k%) = 1000 - 2 * k%
         IF k% >= 60 THEN v!(k%) = v!(k%) + 100
