@@ -787,6 +787,12 @@ CONST SWLOOKAWAY = 15
 ' gain 1 about 20 lux on the bench's cell; the lit lab reads about 2500,
 ' a room with 40 lux of daylight about 3100).
 CONST SWLOOKDARK = 2900
+' In a bright room a row's clear rise (MINSIGNAL) comes from a point at
+' most about 20 degrees above or below the row (the bench's LEDs: 48
+' counts 16 degrees off, 28 counts 22 degrees off), so the elevation
+' sweep that replaces the look starts SWCLEARSPAN + SWELEVMARGIN above
+' the row, not above ELMAX; a top at its start sends it to ELMAX.
+CONST SWCLEARSPAN = 25
 CONST SWLOOKSHARE = .75
 CONST SWLOOKMARGIN = 4
 ' A peak this many readings from either end of a sweep may lie beyond it.
@@ -2990,8 +2996,9 @@ FUNCTION SwFirstLight% (row%, found%, az!, el!)
     END IF
 
     ' The look tells roughly how far up or down the light is, so that the
-    ' elevation sweep can be short; without it the sweep covers all.  In
-    ' bright room light, or after a faint row, there is no look.
+    ' elevation sweep can be short.  In bright room light there is no
+    ' look, but a clear row says the light is near it; after a faint row
+    ' the sweep covers all.
     looked% = 0
     IF Sweep.Top - Sweep.FloorBefore >= Setting.MinSignal AND Sweep.Dark < SWLOOKDARK THEN
         status% = SwLook%(az!, rowEl!, highEl!, lowEl!, looked%)
@@ -3003,6 +3010,13 @@ FUNCTION SwFirstLight% (row%, found%, az!, el!)
     SwShow "first light: elevation sweep"
     radius! = Setting.Reach - SWCLIMBDEPTH1
     floorEl! = SkLowestElevation!(radius!, Setting.MinHeight, KINSHOULDERHEIGHT)
+    IF Sweep.Top - Sweep.FloorBefore >= Setting.MinSignal AND Sweep.Dark >= SWLOOKDARK THEN
+        ' A bright room's clear row: the light lies near the row, and the
+        ' short sweep from above it is checked the way a look's is.
+        highEl! = rowEl! + SWCLEARSPAN + SWELEVMARGIN
+        lowEl! = floorEl!
+        looked% = highEl! < Setting.ElMax + margin!
+    END IF
     IF looked% THEN
         status% = SwGoTo%(az!, highEl!, radius!)
         IF status% = ROBOK THEN
@@ -3010,7 +3024,7 @@ FUNCTION SwFirstLight% (row%, found%, az!, el!)
             status% = SwSweepTo%(az!, SkClamp!(lowEl!, floorEl!, highEl!), radius!, 0, ROBAUTOSPEED, SWSEGMENTDEG, -1)
         END IF
         ' Not yet past the peak: the light lies lower still.
-        IF status% = ROBOK AND NOT SwPassedClean% THEN
+        IF status% = ROBOK AND Sweep.El > floorEl! AND NOT SwPassedClean% THEN
             status% = SwSweepTo%(az!, floorEl!, radius!, 0, ROBAUTOSPEED, SWSEGMENTDEG, -1)
         END IF
         IF status% <> ROBOK THEN

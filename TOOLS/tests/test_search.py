@@ -167,6 +167,41 @@ def test_no_look_in_a_bright_room(program):
     assert _largest_downward_tilt(run) < 5.0
 
 
+def highest_elevation(run) -> float:
+    """The highest elevation (degrees about the shoulder) the fingertip
+    reached at the end of any move."""
+    best = -90.0
+    for entry in run.bench.robot.trace:
+        if entry.kind == "move" and entry.end is not None:
+            x, y, z = run.bench.robot.pose(entry.end).tip
+            best = max(best, math.degrees(math.atan2(z - SHOULDER_HEIGHT, math.hypot(x, y))))
+    return best
+
+
+def test_a_clear_bright_row_sweeps_elevation_from_near_the_row(program):
+    """Bright lab, a point on the first row (azimuth -20, elevation 18.8).
+    There is no look, and the elevation sweep used to start above ELMAX
+    (65 degrees) although a rise of MINSIGNAL on the row comes only from a
+    point within about 20 degrees of it.  It now starts 30 degrees above
+    the row."""
+    run = search_at(program, "bright-flicker", 1, shell_point(-20.0, 18.8))
+    assert run.verdict.success, run.verdict.text()
+    assert "look up and down" not in run.transcript
+    assert highest_elevation(run) < 55.0
+
+
+def test_light_above_the_short_bright_sweep_gets_the_whole_sweep(program):
+    """LEDs six times as bright as the bench's make a clear rise on the
+    first row from a point 37 degrees above it, above where the short
+    elevation sweep starts.  That sweep then begins at its brightest and
+    only falls, and the whole sweep from above ELMAX follows; the first
+    row's climb finds the point."""
+    run = search_at(program, "bright-flicker", 1, shell_point(30.0, 57.0), leds={"intensity_cd": 3.0})
+    assert run.verdict.success, run.verdict.text()
+    assert highest_elevation(run) > 60.0
+    assert "to row 2" not in run.transcript
+
+
 def test_a_lamp_switched_on_during_the_first_row_is_not_taken_for_the_leds(program):
     """On the worn bench a desk lamp comes on 15 s into the run, as the
     first row passes azimuth -18; the point, at azimuth -61 and elevation 1,
