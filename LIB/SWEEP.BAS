@@ -1061,14 +1061,14 @@ FUNCTION SwRowPeak% (row%, az!, el!, margin!)
     rise! = Sweep.Top - Sweep.FloorBefore
     seen% = rise! >= Setting.MinSignal / SWFAINTSHARE
     ' In a bright room a rise below SWDRIFTRISE * MINSIGNAL may be the
-    ' room light's drift, so the second look decides, unless the rise lies
-    ' too near an end of the row for the second look to see it there;
+    ' room light's drift, so the second look alone decides, unless the rise
+    ' lies too near an end of the row for the second look to see it there;
     ' elsewhere the second look is asked only when nothing stood out.
     drift% = Sweep.Dark >= SWLOOKDARK AND rise! < SWDRIFTRISE * Setting.MinSignal
     edge% = SwTrendHalfWidth% + SWTRENDSMOOTH
     IF seen% AND (Sweep.TopAt <= edge% OR Sweep.TopAt > Sweep.Count - edge%) THEN drift% = 0
     IF drift% THEN
-        IF SwTrendPeak%(az!, el!, Setting.MinSignal / SWDRIFTFAINT) THEN seen% = -1
+        seen% = SwTrendPeak%(az!, el!, Setting.MinSignal / SWDRIFTFAINT)
     ELSEIF NOT seen% THEN
         ' Not a bright room (that took the branch above).  Light rising to
         ' an end of the row curves up there, and the second look would see

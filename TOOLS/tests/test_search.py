@@ -202,6 +202,30 @@ def test_light_above_the_short_bright_sweep_gets_the_whole_sweep(program):
     assert "to row 2" not in run.transcript
 
 
+def phases(run) -> list[str]:
+    """The phases the status line showed, in order, each once per spell."""
+    import re
+    shown = []
+    for match in re.finditer(r"Phase: (.*?)\s+Elapsed", run.transcript):
+        phase = match.group(1).strip()
+        if phase != "sweeping" and (not shown or shown[-1] != phase):
+            shown.append(phase)
+    return shown
+
+
+def test_a_bright_row_whose_rise_is_only_drift_gets_no_elevation_sweep(program):
+    """Bright lab, a point at azimuth -45, elevation 60, which only the
+    third row sees.  The second row's light rose and fell with the room's
+    drift; the second look found no bump in it, but the rise alone still
+    counted, and an elevation sweep there cost 11.6 s.  Now the second
+    look decides."""
+    run = search_at(program, "bright-flicker", 305, shell_point(-45.0, 60.0))
+    assert run.verdict.success, run.verdict.text()
+    shown = phases(run)
+    assert "first light: to row 3" in shown
+    assert shown.count("first light: elevation sweep") == 1
+
+
 def test_a_lamp_switched_on_during_the_first_row_is_not_taken_for_the_leds(program):
     """On the worn bench a desk lamp comes on 15 s into the run, as the
     first row passes azimuth -18; the point, at azimuth -61 and elevation 1,
