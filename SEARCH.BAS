@@ -787,11 +787,13 @@ CONST SWLOOKAWAY = 15
 ' gain 1 about 20 lux on the bench's cell; the lit lab reads about 2500,
 ' a room with 40 lux of daylight about 3100).
 CONST SWLOOKDARK = 2900
-' In a bright room a row's clear rise (MINSIGNAL) comes from a point at
-' most about 20 degrees above or below the row (the bench's LEDs: 48
-' counts 16 degrees off, 28 counts 22 degrees off), so the elevation
-' sweep that replaces the look starts SWCLEARSPAN + SWELEVMARGIN above
-' the row, not above ELMAX; a top at its start sends it to ELMAX.
+' In a bright room a row's rise of MINSIGNAL / SWCLEARSHARE comes from a
+' point at most about 22 degrees above or below the row (the bench's
+' LEDs: 38-72 counts 10-16 degrees off, 9-31 counts 20-22 degrees off, 6-14
+' counts 28 degrees off), so the elevation sweep that replaces the look
+' starts SWCLEARSPAN + SWELEVMARGIN above the row, not above ELMAX; a
+' top at its start sends it to ELMAX.
+CONST SWCLEARSHARE = 2
 CONST SWCLEARSPAN = 25
 CONST SWLOOKSHARE = .75
 CONST SWLOOKMARGIN = 4
@@ -3010,7 +3012,7 @@ FUNCTION SwFirstLight% (row%, found%, az!, el!)
     SwShow "first light: elevation sweep"
     radius! = Setting.Reach - SWCLIMBDEPTH1
     floorEl! = SkLowestElevation!(radius!, Setting.MinHeight, KINSHOULDERHEIGHT)
-    IF Sweep.Top - Sweep.FloorBefore >= Setting.MinSignal AND Sweep.Dark >= SWLOOKDARK THEN
+    IF Sweep.Top - Sweep.FloorBefore >= Setting.MinSignal / SWCLEARSHARE AND Sweep.Dark >= SWLOOKDARK THEN
         ' A bright room's clear row: the light lies near the row, and the
         ' short sweep from above it is checked the way a look's is.
         highEl! = rowEl! + SWCLEARSPAN + SWELEVMARGIN

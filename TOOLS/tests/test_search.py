@@ -181,9 +181,9 @@ def highest_elevation(run) -> float:
 def test_a_clear_bright_row_sweeps_elevation_from_near_the_row(program):
     """Bright lab, a point on the first row (azimuth -20, elevation 18.8).
     There is no look, and the elevation sweep used to start above ELMAX
-    (65 degrees) although a rise of MINSIGNAL on the row comes only from a
-    point within about 20 degrees of it.  It now starts 30 degrees above
-    the row."""
+    (65 degrees) although a rise of half of MINSIGNAL on the row comes
+    only from a point within about 22 degrees of it.  It now starts 30
+    degrees above the row."""
     run = search_at(program, "bright-flicker", 1, shell_point(-20.0, 18.8))
     assert run.verdict.success, run.verdict.text()
     assert "look up and down" not in run.transcript
