@@ -61,6 +61,7 @@ DECLARE FUNCTION SwRowPeak% (row%, az!, el!, margin!)
 DECLARE FUNCTION SwSegmentOf% (k%)
 DECLARE FUNCTION SwMove% (az!, el!, radius!, tilt!, sp%, sampling%)
 DECLARE FUNCTION SwStandsOut% ()
+DECLARE FUNCTION SwStartedOnBump% ()
 DECLARE FUNCTION SwStepNear% (k%)
 DECLARE FUNCTION SwSweepTo% (az!, el!, radius!, tilt!, sp%, segmentDeg!, stopEarly%)
 DECLARE FUNCTION SwTopInside% ()
@@ -194,7 +195,8 @@ CONST SWELEVMARGIN = 5
 ' or start flat (the arm getting going) and then climb so steeply that the
 ' rise looks like a lamp switched on: after that row, and after a row that
 ' saw the light only rising to its end (a point far above or below it),
-' the elevation sweep starts SWHIGHMARGIN above ELMAX.
+' the elevation sweep starts SWHIGHMARGIN above ELMAX; so does a second
+' sweep after one that began on the bump (SwStartedOnBump%).
 CONST SWHIGHMARGIN = 10
 
 TYPE SweepRecord
@@ -219,6 +221,7 @@ TYPE SweepRecord
     Best AS SINGLE
     FallStop AS INTEGER
     BrightRow AS INTEGER
+    FaintRow AS INTEGER
     StepJump AS SINGLE
     CleanTop AS SINGLE
     CleanFloor AS SINGLE
@@ -514,9 +517,11 @@ FUNCTION SwFirstLight% (row%, found%, az!, el!)
         SwBegin
         Sweep.FallStop = fell%
         Sweep.BrightRow = Sweep.Dark >= SWLOOKDARK
+        Sweep.FaintRow = Sweep.Dark < SWLOOKDARK
         status% = SwSweepTo%(toAz!, rowEl!, Setting.ScanRadius, 0, ROBAUTOSPEED, SWSEGMENTDEG, -1)
         Sweep.FallStop = 0
         Sweep.BrightRow = 0
+        Sweep.FaintRow = 0
         IF status% <> ROBOK THEN
             SwFirstLight% = status%
             EXIT FUNCTION
@@ -594,6 +599,19 @@ FUNCTION SwFirstLight% (row%, found%, az!, el!)
             EXIT FUNCTION
         END IF
         SwElevationPeak az!, el!
+        ' A point near ELMAX: the sweep began on its bump.
+        IF margin! < SWHIGHMARGIN AND SwStartedOnBump% THEN
+            status% = SwGoTo%(az!, Setting.ElMax + SWHIGHMARGIN, radius!)
+            IF status% = ROBOK THEN
+                SwBegin
+                status% = SwSweepTo%(az!, floorEl!, radius!, 0, ROBAUTOSPEED, SWSEGMENTDEG, -1)
+            END IF
+            IF status% <> ROBOK THEN
+                SwFirstLight% = status%
+                EXIT FUNCTION
+            END IF
+            SwElevationPeak az!, el!
+        END IF
     END IF
     ' In a bright room the cell is high on its curve, where the LEDs add
     ' few counts; a half-size rise will do here, since the climb checks it.
@@ -603,6 +621,19 @@ FUNCTION SwFirstLight% (row%, found%, az!, el!)
     END IF
     found% = -1
     SwFirstLight% = ROBOK
+END FUNCTION
+
+' True when an elevation sweep from SWELEVMARGIN above ELMAX, in a room
+' that is not bright, began on the LEDs' bump: no clear rise, but a fall
+' of MINSIGNAL over its first segment.  The bump on the 13 in shell is 7
+' degrees wide at half height, so a point near ELMAX shows no rise before
+' its top from there; the room light changes by about 25 counts over
+' such a segment as the cell tilts from the ceiling lamps (lit lab).
+FUNCTION SwStartedOnBump% ()
+    SwStartedOnBump% = 0
+    IF Sweep.Dark >= SWLOOKDARK OR Sweep.Segments < 2 THEN EXIT FUNCTION
+    IF Sweep.Top - Sweep.FloorBefore >= Setting.MinSignal / SWELEVSHARE THEN EXIT FUNCTION
+    SwStartedOnBump% = SwReading(1) - SwReading(SegFirst(2)) >= Setting.MinSignal
 END FUNCTION
 
 ' Moves the hand to shell pose (az!, el!, radius!) at the fastest safe
@@ -906,7 +937,7 @@ END FUNCTION
 ' while the arm stands still).  A row in a bright room has also passed its
 ' peak once the second look along it says so (SwTrendPassed%).
 FUNCTION SwPassedClean% ()
-    DIM k%, jump!, stepped%, steps%, top!, floorBefore!, least%, passed%
+    DIM k%, jump!, stepped%, steps%, top!, floorBefore!, least%, passed%, minRise!
     SwPassedClean% = 0
     IF Sweep.FallStop THEN
         IF SwFellFromStart% THEN
@@ -924,7 +955,11 @@ FUNCTION SwPassedClean% ()
             EXIT FUNCTION
         END IF
     END IF
-    passed% = SkPeakPassed%(Sweep.Top, Sweep.FloorBefore, Sweep.Latest, Setting.MinSignal, SwFallShare!(Sweep.Top - Sweep.FloorBefore))
+    ' A row in a room that is not bright, whose light is steady, has also
+    ' passed a faint rise (Sweep.FaintRow): a point far above or below it.
+    minRise! = Setting.MinSignal
+    IF Sweep.FaintRow THEN minRise! = Setting.MinSignal / SWFAINTSHARE
+    passed% = SkPeakPassed%(Sweep.Top, Sweep.FloorBefore, Sweep.Latest, minRise!, SwFallShare!(Sweep.Top - Sweep.FloorBefore))
     IF passed% THEN
         ' Back from the top to the lowest reading before it.
         least% = 1

@@ -390,6 +390,33 @@ def test_a_row_whose_light_only_falls_after_the_move_passed_the_point_stops(prog
     assert farthest_azimuth(run) < 0.0
 
 
+def test_a_faint_row_in_the_lit_lab_stops_once_its_rise_is_passed(program):
+    """Lit lab, a point at azimuth -70, elevation 55, 35 degrees above the
+    first row.  Its bump on the row is faint (a quarter of MINSIGNAL to
+    MINSIGNAL), never the MINSIGNAL an early stop needed, so the row ran on
+    to azimuth 88 and the hand came back 158 degrees (31 s).  In a room
+    that is not bright the light along a row is steady, and a faint rise
+    that has fallen back now stops the row (16 s)."""
+    run = search_at(program, "nominal", 301, shell_point(-70.0, 55.0))
+    assert run.verdict.success, run.verdict.text()
+    assert farthest_azimuth(run) < 0.0
+    assert "to row 2" not in run.transcript
+
+
+def test_an_elevation_sweep_that_began_on_the_bump_is_swept_again_from_higher(program):
+    """Lit lab with reflections, a point at azimuth 5, elevation 60 (ELMAX).
+    The elevation sweep after a faint first row starts 5 degrees above
+    ELMAX; there the bump on the 13 in shell (7 degrees wide at half
+    height) shows no rise, only a fall of 150 counts over the first 12
+    degrees.  With the faint row's stop (the test above) the search then
+    went on to two more rows (57 s).  Such a sweep is now swept again
+    from 10 degrees above ELMAX (39 s)."""
+    run = search_at(program, "reflection", 311, shell_point(5.0, 60.0))
+    assert run.verdict.success, run.verdict.text()
+    assert highest_elevation(run) > 67.0
+    assert "to row 2" not in run.transcript
+
+
 def test_a_lamp_switched_on_after_the_rows_peak_does_not_keep_the_row_going(program):
     """Worn bench, a point at azimuth -20, elevation 18.8, on the first
     row.  The row's light rose 160 counts at the point and was falling
