@@ -191,12 +191,12 @@ def test_a_clear_bright_row_sweeps_elevation_from_near_the_row(program):
 
 
 def test_light_above_the_short_bright_sweep_gets_the_whole_sweep(program):
-    """LEDs six times as bright as the bench's make a clear rise on the
-    first row from a point 37 degrees above it, above where the short
+    """LEDs five times as bright as the bench's make a clear rise on the
+    first row from a point 36 degrees above it, above where the short
     elevation sweep starts.  That sweep then begins at its brightest and
-    only falls, and the whole sweep from above ELMAX follows; the first
-    row's climb finds the point."""
-    run = search_at(program, "bright-flicker", 1, shell_point(30.0, 57.0), leds={"intensity_cd": 3.0})
+    only falls, and the whole sweep from above ELMAX follows (3.4 s more
+    than the whole sweep alone); the first row's climb finds the point."""
+    run = search_at(program, "bright-flicker", 1, shell_point(30.0, 56.0), leds={"intensity_cd": 2.5})
     assert run.verdict.success, run.verdict.text()
     assert highest_elevation(run) > 60.0
     assert "to row 2" not in run.transcript
