@@ -63,6 +63,7 @@ DECLARE FUNCTION SwMove% (az!, el!, radius!, tilt!, sp%, sampling%)
 DECLARE FUNCTION SwStandsOut% ()
 DECLARE FUNCTION SwStartedOnBump% ()
 DECLARE FUNCTION SwStepNear% (k%)
+DECLARE FUNCTION SwSweepDown% (az!, fromEl!, toEl!, radius!)
 DECLARE FUNCTION SwSweepTo% (az!, el!, radius!, tilt!, sp%, segmentDeg!, stopEarly%)
 DECLARE FUNCTION SwTopInside% ()
 DECLARE FUNCTION SwTrendHalfWidth% ()
@@ -568,11 +569,7 @@ FUNCTION SwFirstLight% (row%, found%, az!, el!)
         looked% = highEl! < Setting.ElMax + margin!
     END IF
     IF looked% THEN
-        status% = SwGoTo%(az!, highEl!, radius!)
-        IF status% = ROBOK THEN
-            SwBegin
-            status% = SwSweepTo%(az!, SkClamp!(lowEl!, floorEl!, highEl!), radius!, 0, ROBAUTOSPEED, SWSEGMENTDEG, -1)
-        END IF
+        status% = SwSweepDown%(az!, highEl!, SkClamp!(lowEl!, floorEl!, highEl!), radius!)
         ' Not yet past the peak: the light lies lower still.
         IF status% = ROBOK AND Sweep.El > floorEl! AND NOT SwPassedClean% THEN
             status% = SwSweepTo%(az!, floorEl!, radius!, 0, ROBAUTOSPEED, SWSEGMENTDEG, -1)
@@ -587,30 +584,18 @@ FUNCTION SwFirstLight% (row%, found%, az!, el!)
         IF Sweep.TopAt <= SWEDGE OR Sweep.Top - Sweep.FloorBefore < Setting.MinSignal / SWELEVSHARE THEN looked% = 0
     END IF
     IF NOT looked% THEN
-        status% = SwGoTo%(az!, Setting.ElMax + margin!, radius!)
-        IF status% <> ROBOK THEN
-            SwFirstLight% = status%
-            EXIT FUNCTION
-        END IF
-        SwBegin
-        status% = SwSweepTo%(az!, floorEl!, radius!, 0, ROBAUTOSPEED, SWSEGMENTDEG, -1)
-        IF status% <> ROBOK THEN
-            SwFirstLight% = status%
-            EXIT FUNCTION
-        END IF
-        SwElevationPeak az!, el!
-        ' A point near ELMAX: the sweep began on its bump.
-        IF margin! < SWHIGHMARGIN AND SwStartedOnBump% THEN
-            status% = SwGoTo%(az!, Setting.ElMax + SWHIGHMARGIN, radius!)
-            IF status% = ROBOK THEN
-                SwBegin
-                status% = SwSweepTo%(az!, floorEl!, radius!, 0, ROBAUTOSPEED, SWSEGMENTDEG, -1)
-            END IF
-            IF status% <> ROBOK THEN
-                SwFirstLight% = status%
-                EXIT FUNCTION
-            END IF
+        status% = SwSweepDown%(az!, Setting.ElMax + margin!, floorEl!, radius!)
+        IF status% = ROBOK THEN
             SwElevationPeak az!, el!
+            ' A point near ELMAX: the sweep began on its bump.
+            IF margin! < SWHIGHMARGIN AND SwStartedOnBump% THEN
+                status% = SwSweepDown%(az!, Setting.ElMax + SWHIGHMARGIN, floorEl!, radius!)
+                IF status% = ROBOK THEN SwElevationPeak az!, el!
+            END IF
+        END IF
+        IF status% <> ROBOK THEN
+            SwFirstLight% = status%
+            EXIT FUNCTION
         END IF
     END IF
     ' In a bright room the cell is high on its curve, where the LEDs add
@@ -634,6 +619,19 @@ FUNCTION SwStartedOnBump% ()
     IF Sweep.Dark >= SWLOOKDARK OR Sweep.Segments < 2 THEN EXIT FUNCTION
     IF Sweep.Top - Sweep.FloorBefore >= Setting.MinSignal / SWELEVSHARE THEN EXIT FUNCTION
     SwStartedOnBump% = SwReading(1) - SwReading(SegFirst(2)) >= Setting.MinSignal
+END FUNCTION
+
+' An elevation sweep of first light on the shell radius!: to (az!,
+' fromEl!) unsampled, then sampled down to toEl!, stopping once past the
+' peak.
+FUNCTION SwSweepDown% (az!, fromEl!, toEl!, radius!)
+    DIM status%
+    status% = SwGoTo%(az!, fromEl!, radius!)
+    IF status% = ROBOK THEN
+        SwBegin
+        status% = SwSweepTo%(az!, toEl!, radius!, 0, ROBAUTOSPEED, SWSEGMENTDEG, -1)
+    END IF
+    SwSweepDown% = status%
 END FUNCTION
 
 ' Moves the hand to shell pose (az!, el!, radius!) at the fastest safe
