@@ -10,6 +10,7 @@ violation.  A search takes some seconds of wall time, so only a few run.
 from __future__ import annotations
 
 import math
+import re
 from pathlib import Path
 
 import pytest
@@ -167,15 +168,18 @@ def test_no_look_in_a_bright_room(program):
     assert _largest_downward_tilt(run) < 5.0
 
 
+def move_end_tips(run):
+    """Where the fingertip (x, y, z) was at the end of each move."""
+    for entry in run.bench.robot.trace:
+        if entry.kind == "move" and entry.end is not None:
+            yield run.bench.robot.pose(entry.end).tip
+
+
 def highest_elevation(run) -> float:
     """The highest elevation (degrees about the shoulder) the fingertip
     reached at the end of any move."""
-    best = -90.0
-    for entry in run.bench.robot.trace:
-        if entry.kind == "move" and entry.end is not None:
-            x, y, z = run.bench.robot.pose(entry.end).tip
-            best = max(best, math.degrees(math.atan2(z - SHOULDER_HEIGHT, math.hypot(x, y))))
-    return best
+    return max(math.degrees(math.atan2(z - SHOULDER_HEIGHT, math.hypot(x, y)))
+               for x, y, z in move_end_tips(run))
 
 
 def test_a_clear_bright_row_sweeps_elevation_from_near_the_row(program):
@@ -204,7 +208,6 @@ def test_light_above_the_short_bright_sweep_gets_the_whole_sweep(program):
 
 def phases(run) -> list[str]:
     """The phases the status line showed, in order, each once per spell."""
-    import re
     shown = []
     for match in re.finditer(r"Phase: (.*?)\s+Elapsed", run.transcript):
         phase = match.group(1).strip()
@@ -367,12 +370,7 @@ def test_an_elevation_sweep_starting_just_above_the_point_keeps_its_rise(program
 
 def farthest_azimuth(run) -> float:
     """The largest azimuth (degrees) the hand reached at the end of any move."""
-    best = -180.0
-    for entry in run.bench.robot.trace:
-        if entry.kind == "move" and entry.end is not None:
-            x, y, _ = run.bench.robot.pose(entry.end).tip
-            best = max(best, math.degrees(math.atan2(y, x)))
-    return best
+    return max(math.degrees(math.atan2(y, x)) for x, y, _ in move_end_tips(run))
 
 
 def test_a_row_whose_light_only_falls_after_the_move_passed_the_point_stops(program):
