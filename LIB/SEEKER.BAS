@@ -17,6 +17,7 @@
 ' the room lights' flicker, so flicker averages out of every reading.
 
 DECLARE FUNCTION SkArcSin! (s!)
+DECLARE FUNCTION SkCellSlope! (share!)
 DECLARE FUNCTION SkClamp! (x!, lo!, hi!)
 DECLARE FUNCTION SkDetrendedPeak% (values!(), first%, last%, halfWidth%, smooth%, maxStep!, height!)
 DECLARE FUNCTION SkEndPeak% (values!(), first%, last%, edge%, span%, least!, fromStart%, rise!)
@@ -49,6 +50,19 @@ FUNCTION SkArcSin! (s!)
     ELSE
         SkArcSin! = ATN(c! / SQR(1 - c! * c!)) * 180 / SKPI
     END IF
+END FUNCTION
+
+' How far a reading moves for a given ratio of light, against how far it
+' moves at half the supply: 1 there and below, less above.  The cell feeds
+' the input from the supply, with a load resistor to ground (Appendix C:
+' no light gives zero volts), so the input is share! = Rload / (Rload +
+' Rcell) of the supply, and a ratio of light moves it in proportion to
+' share! * (1 - share!).  Once bright light has taken the cell's resistance
+' far below the load's, the LEDs' whole bump is a few counts.
+FUNCTION SkCellSlope! (share!)
+    DIM s!
+    s! = SkClamp!(share!, .5, 1)
+    SkCellSlope! = 4 * s! * (1 - s!)
 END FUNCTION
 
 ' x! kept within lo! to hi!.

@@ -57,6 +57,7 @@ DECLARE FUNCTION SwLook% (peakAz!, el!, highEl!, lowEl!, looked%)
 DECLARE FUNCTION SwMessage$ ()
 DECLARE FUNCTION SwPassedClean% ()
 DECLARE FUNCTION SwPassedUnder% ()
+DECLARE FUNCTION SwRiseNear! (reading!, counts!)
 DECLARE FUNCTION SwRowPeak% (row%, az!, el!, margin!)
 DECLARE FUNCTION SwSegmentOf% (k%)
 DECLARE FUNCTION SwMove% (az!, el!, radius!, tilt!, sp%, sampling%)
@@ -151,6 +152,12 @@ CONST SWLOOKSHARE = .75
 CONST SWLOOKMARGIN = 4
 ' A peak this many readings from either end of a sweep may lie beyond it.
 CONST SWEDGE = 3
+' The climb's tests of a rise (SwRiseNear!): the supply the cell runs from
+' (assumption: the card's +5 V, Appendix C's full scale at gain 1), and
+' the least rise in counts they ever ask for, a couple of the converter's
+' steps.
+CONST SWCELLVOLTS = 5
+CONST SWLEASTRISE = 2
 ' The climb: how far inside the reach shell its two shells are (in), the
 ' half-widths of their sweeps (degrees), and how often a sweep may be
 ' moved to bring its peak inside.
@@ -658,12 +665,13 @@ SUB SwInit (searchStart!, blockReads%, blockSec!, dark!)
 END SUB
 
 ' True when the current sweep's top reading lies inside the sweep and
-' stands MINSIGNAL above the lowest reading on at least one side of it.  A
-' sweep centred near the light may start on its flank, so one side is
-' enough; room light that only grows has its top at an end.  Both sides
-' are measured here: SwPeak's FloorBefore holds the smaller of the two.
+' stands MINSIGNAL (as SwRiseNear! scales it) above the lowest reading on
+' at least one side of it.  A sweep centred near the light may start on
+' its flank, so one side is enough; room light that only grows has its
+' top at an end.  Both sides are measured here: SwPeak's FloorBefore
+' holds the smaller of the two.
 FUNCTION SwStandsOut% ()
-    DIM k%, lowestBefore!, lowestAfter!
+    DIM k%, lowestBefore!, lowestAfter!, least!
     SwStandsOut% = 0
     IF NOT SwTopInside% THEN EXIT FUNCTION
     lowestBefore! = Sweep.Top
@@ -672,7 +680,8 @@ FUNCTION SwStandsOut% ()
         IF k% < Sweep.TopAt AND SwReading(k%) < lowestBefore! THEN lowestBefore! = SwReading(k%)
         IF k% > Sweep.TopAt AND SwReading(k%) < lowestAfter! THEN lowestAfter! = SwReading(k%)
     NEXT k%
-    IF Sweep.Top - lowestBefore! >= Setting.MinSignal OR Sweep.Top - lowestAfter! >= Setting.MinSignal THEN SwStandsOut% = -1
+    least! = SwRiseNear!(Sweep.Top, Setting.MinSignal)
+    IF Sweep.Top - lowestBefore! >= least! OR Sweep.Top - lowestAfter! >= least! THEN SwStandsOut% = -1
 END FUNCTION
 
 ' Of the readings within SKSTEPSPAN of reading k%, the one where a step
@@ -696,8 +705,9 @@ FUNCTION SwStepNear% (k%)
 END FUNCTION
 
 ' True when the current sweep's top reading lies more than SWEDGE readings
-' from either end and stands MINSIGNAL / SWFAINTSHARE above its first and
-' its last reading, so that the peak cannot lie beyond the sweep.  A sweep
+' from either end and stands MINSIGNAL / SWFAINTSHARE (as SwRiseNear!
+' scales it) above its first and its last reading, so that the peak
+' cannot lie beyond the sweep.  A sweep
 ' that starts on the far side of the light falls from its first reading,
 ' but the arm starts slowly and the readings are noisy, so its top may be
 ' a few readings in; the margin keeps that from counting as inside.
@@ -705,7 +715,7 @@ FUNCTION SwTopInside% ()
     DIM margin!
     SwTopInside% = 0
     IF Sweep.TopAt <= SWEDGE OR Sweep.TopAt > Sweep.Count - SWEDGE THEN EXIT FUNCTION
-    margin! = Setting.MinSignal / SWFAINTSHARE
+    margin! = SwRiseNear!(Sweep.Top, Setting.MinSignal / SWFAINTSHARE)
     IF Sweep.Top - SwReading(1) >= margin! AND Sweep.Top - SwReading(Sweep.Count) >= margin! THEN SwTopInside% = -1
 END FUNCTION
 
@@ -1022,18 +1032,19 @@ END SUB
 
 ' The current sweep's peak: the most prominent reading (SkProminentPeak%),
 ' located by SwLocate.  With strict% false, when nothing stands out even
-' by a faint rise, it is the reading that rose most instead (a climb sweep
-' whose peak lies beyond its end rises to the end, and must be moved that
-' way), or, when no reading stands MINSIGNAL / SWFAINTSHARE above the
-' first, the first: the sweep began at or past the peak and falls from its
+' by a faint rise (MINSIGNAL / SWFAINTSHARE, as SwRiseNear! scales it),
+' it is the reading that rose most instead (a climb sweep whose peak lies
+' beyond its end rises to the end, and must be moved that way), or, when
+' no reading stands that faint rise above the first, the first: the sweep began at or past the peak and falls from its
 ' start (the arm starts slowly, so its top may be a few readings in), and
 ' must be moved back, not towards a blip of noise further on.  Top, TopAt
 ' and FloorBefore are set to the one taken.
 SUB SwPeak (az!, el!, strict%)
-    DIM k%, prominence!, highest!
+    DIM k%, prominence!, highest!, faint!
     IF Sweep.Count = 0 THEN EXIT SUB
     k% = SkProminentPeak%(SwReading(), 1, Sweep.Count, prominence!)
-    IF strict% OR prominence! >= Setting.MinSignal / SWFAINTSHARE THEN
+    faint! = SwRiseNear!(SwReading(k%), Setting.MinSignal / SWFAINTSHARE)
+    IF strict% OR prominence! >= faint! THEN
         Sweep.TopAt = k%
         Sweep.Top = SwReading(k%)
         Sweep.FloorBefore = Sweep.Top - prominence!
@@ -1042,7 +1053,7 @@ SUB SwPeak (az!, el!, strict%)
         FOR k% = 2 TO Sweep.Count
             IF SwReading(k%) > highest! THEN highest! = SwReading(k%)
         NEXT k%
-        IF highest! - SwReading(1) < Setting.MinSignal / SWFAINTSHARE THEN
+        IF highest! - SwReading(1) < faint! THEN
             Sweep.TopAt = 1
             Sweep.Top = SwReading(1)
             Sweep.FloorBefore = Sweep.Top
@@ -1081,6 +1092,18 @@ SUB SwLocate (az!, el!)
     el! = SegFromEl(segNo%) + f! * (SegToEl(segNo%) - SegFromEl(segNo%))
     Sweep.PeakTilt = SegFromTilt(segNo%) + f! * (SegToTilt(segNo%) - SegFromTilt(segNo%))
 END SUB
+
+' A rise of counts! (the size it has at half the cell's supply) scaled to
+' what it is near reading!: smaller when the cell is near the top of its
+' curve (SkCellSlope!), as it is near the point in a bright room with
+' bright LEDs, but never below SWLEASTRISE.
+FUNCTION SwRiseNear! (reading!, counts!)
+    DIM rise!
+    rise! = counts! * SkCellSlope!(AdcVolts!(reading!, Adc.GainCode) / SWCELLVOLTS)
+    IF rise! < SWLEASTRISE THEN rise! = SWLEASTRISE
+    IF rise! > counts! THEN rise! = counts!
+    SwRiseNear! = rise!
+END FUNCTION
 
 ' A row's peak, into az!, el!: its most prominent reading, or in a bright
 ' room the second look's, or in a room that is not bright the light

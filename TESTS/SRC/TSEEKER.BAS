@@ -8,6 +8,7 @@
 ' Expected values are worked by hand from the definitions in SEEKER.BAS.
 
 DECLARE SUB TestAngles ()
+DECLARE SUB TestCellSlope ()
 DECLARE SUB TestDetrendedPeak ()
 DECLARE SUB TestEndPeak ()
 DECLARE SUB TestLargestRise ()
@@ -24,6 +25,7 @@ CONST SAMPLES = 40
 CONST LONGSAMPLES = 120
 
 TestAngles
+TestCellSlope
 TestSmoothed
 TestPeakIndex
 TestPeakPassed
@@ -98,6 +100,23 @@ SUB TestLargestRise
     v!(1) = 9: v!(2) = 7: v!(3) = 4
     SkLargestRise v!(), 1, 3, top!, floorBefore!
     Check (top! = 9 AND floorBefore! = 9), "a falling series has no rise: got" + STR$(top!) + STR$(floorBefore!)
+END SUB
+
+' The cell's slope against its slope at half the supply.
+SUB TestCellSlope
+    DIM r!, lowShift!, highShift!
+    CheckNear CDBL(SkCellSlope!(.3)), 1#, 0#, "below half the supply, 1"
+    CheckNear CDBL(SkCellSlope!(.5)), 1#, 0#, "at half the supply, 1"
+    CheckNear CDBL(SkCellSlope!(.75)), .75#, .0001#, "at 3/4: 4 * .75 * .25"
+    CheckNear CDBL(SkCellSlope!(.98)), .0784#, .0001#, "at .98: 4 * .98 * .02"
+    CheckNear CDBL(SkCellSlope!(1.2)), 0#, .0001#, "beyond the supply, clamped to it"
+    ' The divider itself: share = 1 / (1 + r), r = Rcell / Rload.  The cell's
+    ' resistance 1 % higher moves the share at .9 (r = 1/9) by .36 of what
+    ' it moves it at .5 (r = 1), within the 1 % step's curvature.
+    r! = 1 / 9
+    highShift! = 1 / (1 + r!) - 1 / (1 + 1.01 * r!)
+    lowShift! = 1 / (1 + 1) - 1 / (1 + 1.01)
+    CheckNear CDBL(highShift! / lowShift!), CDBL(SkCellSlope!(.9)), .005#, "a divider's move at .9 against .5"
 END SUB
 
 ' The arcsine, clamping, and the lowest elevation of the search region.

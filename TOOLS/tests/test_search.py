@@ -206,6 +206,22 @@ def test_light_above_the_short_bright_sweep_gets_the_whole_sweep(program):
     assert "to row 2" not in run.transcript
 
 
+@pytest.mark.parametrize("azimuth, elevation, candela", [(-50.0, 56.0, 3.0), (60.0, 50.0, 10.0)])
+def test_leds_bright_enough_to_flatten_the_peak_still_bring_the_hand_onto_it(program, azimuth, elevation,
+                                                                              candela):
+    """In the bright lab, LEDs 6 and 20 times as bright as the bench's take
+    the cell near the top of its curve on the last shell: readings of about
+    4050, where the LEDs' whole bump across a climb sweep is some 9 counts.
+    The climb asked a sweep's top to stand 10 counts above its ends, so it
+    moved each sweep and repeated it, then took the peak for the sweep's
+    first reading, and the hand ended 0.52 and 0.59 in from the point.  The
+    climb's rises now shrink with the cell's slope (SEEKER.SkCellSlope!)."""
+    run = search_at(program, "bright-flicker", 1, shell_point(azimuth, elevation),
+                    leds={"intensity_cd": candela})
+    assert run.verdict.success, run.verdict.text()
+    assert run.verdict.hand_error_in < 0.1
+
+
 def phases(run) -> list[str]:
     """The phases the status line showed, in order, each once per spell."""
     shown = []
