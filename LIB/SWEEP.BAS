@@ -48,6 +48,7 @@ DECLARE FUNCTION SwClimb% (az!, el!, confirmed%)
 DECLARE FUNCTION SwEndPeak% (az!, el!, least!, fromStart%)
 DECLARE FUNCTION SwFallShare! (rise!)
 DECLARE FUNCTION SwFellFromStart% ()
+DECLARE FUNCTION SwFirstFall! ()
 DECLARE FUNCTION SwFineSweep% (alongAzimuth%, pattern%, az!, el!)
 DECLARE FUNCTION SwFirstLight% (row%, found%, az!, el!)
 DECLARE FUNCTION SwGoTo% (az!, el!, radius!)
@@ -589,6 +590,11 @@ FUNCTION SwFirstLight% (row%, found%, az!, el!)
         ' Brightest at the start, the light lies higher than the look said;
         ' no clear rise, the look was misled (room light, a reflection).
         IF Sweep.TopAt <= SWEDGE OR Sweep.Top - Sweep.FloorBefore < Setting.MinSignal / SWELEVSHARE THEN looked% = 0
+        ' Steeper at its start than room light falls over a segment, and
+        ' never as bright again: it began on the flank of a bump above,
+        ' which has no prominence there (nothing before it to rise from),
+        ' and the peak taken is a lesser one further down.
+        IF SwFellFromStart% AND SwFirstFall! >= Setting.MinSignal THEN looked% = 0
     END IF
     IF NOT looked% THEN
         status% = SwSweepDown%(az!, Setting.ElMax + margin!, floorEl!, radius!)
@@ -623,9 +629,17 @@ END FUNCTION
 ' such a segment as the cell tilts from the ceiling lamps (lit lab).
 FUNCTION SwStartedOnBump% ()
     SwStartedOnBump% = 0
-    IF Sweep.Dark >= SWLOOKDARK OR Sweep.Segments < 2 THEN EXIT FUNCTION
+    IF Sweep.Dark >= SWLOOKDARK THEN EXIT FUNCTION
     IF Sweep.Top - Sweep.FloorBefore >= Setting.MinSignal / SWELEVSHARE THEN EXIT FUNCTION
-    SwStartedOnBump% = SwReading(1) - SwReading(SegFirst(2)) >= Setting.MinSignal
+    SwStartedOnBump% = SwFirstFall! >= Setting.MinSignal
+END FUNCTION
+
+' How far the current sweep's light fell over its first segment (0 for a
+' sweep of one segment).
+FUNCTION SwFirstFall! ()
+    SwFirstFall! = 0
+    IF Sweep.Segments < 2 THEN EXIT FUNCTION
+    SwFirstFall! = SwReading(1) - SwReading(SegFirst(2))
 END FUNCTION
 
 ' An elevation sweep of first light on the shell radius!: to (az!,

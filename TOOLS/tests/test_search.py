@@ -222,6 +222,19 @@ def test_leds_bright_enough_to_flatten_the_peak_still_bring_the_hand_onto_it(pro
     assert run.verdict.hand_error_in < 0.1
 
 
+def test_a_short_bright_sweep_that_only_falls_gets_the_whole_sweep(program):
+    """LEDs 20 times as bright as the bench's make the first row's rise
+    clear from a point 36 degrees above it, and the short elevation sweep
+    starts 6 degrees below the point.  Its light only falls from there, so
+    its top was no peak at all (nothing before it to rise from), and a
+    lesser bump lower down was taken: the climb found nothing and two more
+    rows followed (55.5 s).  Now the whole sweep follows at once."""
+    run = search_at(program, "bright-flicker", 1, shell_point(-50.0, 56.0), leds={"intensity_cd": 10.0})
+    assert run.verdict.success, run.verdict.text()
+    assert "to row 2" not in run.transcript
+    assert highest_elevation(run) > 60.0
+
+
 def phases(run) -> list[str]:
     """The phases the status line showed, in order, each once per spell."""
     shown = []
