@@ -326,6 +326,7 @@ DECLARE FUNCTION SwMessage$ ()
 DECLARE FUNCTION SwPassedClean% ()
 DECLARE FUNCTION SwPassedUnder% ()
 DECLARE FUNCTION SwRiseNear! (reading!, counts!)
+DECLARE FUNCTION SwSawLight% ()
 DECLARE FUNCTION SwRowPeak% (row%, az!, el!, margin!)
 DECLARE FUNCTION SwSegmentOf% (k%)
 DECLARE FUNCTION SwMove% (az!, el!, radius!, tilt!, sp%, sampling%)
@@ -804,6 +805,8 @@ CONST SWLOOKSHARE = .75
 CONST SWLOOKMARGIN = 4
 ' A peak this many readings from either end of a sweep may lie beyond it.
 CONST SWEDGE = 3
+' ... and a climb sweep's peak located this near an end (degrees).
+CONST SWEDGEDEG = .5
 ' The climb's tests of a rise (SwRiseNear!): the supply the cell runs from
 ' (assumption: the card's +5 V, Appendix C's full scale at gain 1), and
 ' the least rise in counts they ever ask for, a couple of the converter's
@@ -2778,7 +2781,9 @@ END FUNCTION
 ' Phase 2: from the first-light estimate (az!, el!), an azimuth sweep on
 ' the first climb shell (first light swept its elevation), then an
 ' azimuth and an elevation sweep on the second, each centred on the last
-' estimate.  Leaves the refined estimate in az!, el!.  confirmed% is false
+' estimate; the first shell sweeps the elevation again if the second
+' shell's azimuth sweep sees no light.  Leaves the refined estimate in
+' az!, el!.  confirmed% is false
 ' when the first shell's sweep saw no light: first light was fooled (by
 ' drifting room light, say) and must go on.  Near the point the cell is
 ' near its top and the peak shows as a small rise in counts, so only the
@@ -2792,6 +2797,16 @@ FUNCTION SwClimb% (az!, el!, confirmed%)
         confirmed% = -1
         SwShow "climb 2 of 2"
         status% = SwFineSweep%(-1, Setting.AzLeds, az!, el!)
+        IF status% = ROBOK AND NOT SwStandsOut% THEN
+            ' No light at all on the last shell, at the azimuth the first
+            ' shell has just found: the elevation first light gave is off
+            ' (swept far to the side of the light, its peak can lie well
+            ' above or below it).  The first shell sweeps it again.
+            SwShow "climb 1 of 2: elevation"
+            status% = SwCentred%(0, az!, el!, Setting.Reach - SWCLIMBDEPTH1, SWCLIMBWIDTH1, ROBAUTOSPEED)
+            SwShow "climb 2 of 2"
+            IF status% = ROBOK THEN status% = SwFineSweep%(-1, Setting.AzLeds, az!, el!)
+        END IF
         IF status% = ROBOK THEN status% = SwFineSweep%(0, Setting.ElLeds, az!, el!)
         IF status% = ROBOK THEN status% = SwLight%(Setting.Leds)
     END IF
@@ -2802,11 +2817,18 @@ END FUNCTION
 ' of radius radius!: along azimuth upwards when alongAzimuth%, otherwise
 ' along elevation downwards (the ways that keep the gear slack taken up).
 ' While its peak lies at an end, the sweep is moved there and repeated, up
-' to SWRECENTRES times.  Leaves the peak's coordinate in az! or el!, kept
-' inside the region searched.
+' to SWRECENTRES times, and a narrower sweep than the first shell's
+' further, while it still moves and sees light (SwSawLight%), until its
+' centre has gone as far as the first shell's sweep could have been off
+' (SWCLIMBWIDTH1 in all).  Leaves the peak's coordinate in az! or el!,
+' kept inside the region searched.
 FUNCTION SwCentred% (alongAzimuth%, az!, el!, radius!, halfWidth!, sp%)
-    DIM tries%, status%, newAz!, newEl!
+    DIM tries%, status%, newAz!, newEl!, startAz!, startEl!, lastAz!, lastEl!
+    startAz! = az!
+    startEl! = el!
     DO
+        lastAz! = az!
+        lastEl! = el!
         IF alongAzimuth% THEN
             status% = SwLine%(az! - halfWidth!, el!, az! + halfWidth!, el!, radius!, sp%, newAz!, newEl!)
         ELSE
@@ -2822,7 +2844,16 @@ FUNCTION SwCentred% (alongAzimuth%, az!, el!, radius!, halfWidth!, sp%)
             el! = SkClamp!(newEl!, SkLowestElevation!(Setting.Reach, Setting.MinHeight, KINSHOULDERHEIGHT), Setting.ElMax)
         END IF
         tries% = tries% + 1
-    LOOP UNTIL SwTopInside% OR tries% > SWRECENTRES
+        ' Inside by its readings, and not just at an end, where the arm
+        ' turns from its approach and starts slowly.
+        IF SwTopInside% AND ABS(newAz! - lastAz!) + ABS(newEl! - lastEl!) <= halfWidth! - SWEDGEDEG THEN EXIT DO
+        IF tries% > SWRECENTRES THEN
+            IF ABS(az! - startAz!) + ABS(el! - startEl!) >= SWCLIMBWIDTH1 - halfWidth! THEN EXIT DO
+            IF az! = lastAz! AND el! = lastEl! THEN EXIT DO
+            ' Further only towards light: room light alone goes nowhere.
+            IF NOT SwSawLight% THEN EXIT DO
+        END IF
+    LOOP
     SwCentred% = ROBOK
 END FUNCTION
 
@@ -3103,6 +3134,21 @@ FUNCTION SwStartedOnBump% ()
     IF Sweep.Dark >= SWLOOKDARK THEN EXIT FUNCTION
     IF Sweep.Top - Sweep.FloorBefore >= Setting.MinSignal / SWELEVSHARE THEN EXIT FUNCTION
     SwStartedOnBump% = SwFirstFall! >= Setting.MinSignal
+END FUNCTION
+
+' True when the current sweep's readings span MINSIGNAL (as SwRiseNear!
+' scales it at their top): it saw the LEDs, wherever their peak lies.
+FUNCTION SwSawLight% ()
+    DIM k%, top!, bottom!
+    SwSawLight% = 0
+    IF Sweep.Count = 0 THEN EXIT FUNCTION
+    top! = SwReading(1)
+    bottom! = top!
+    FOR k% = 2 TO Sweep.Count
+        IF SwReading(k%) > top! THEN top! = SwReading(k%)
+        IF SwReading(k%) < bottom! THEN bottom! = SwReading(k%)
+    NEXT k%
+    SwSawLight% = top! - bottom! >= SwRiseNear!(top!, Setting.MinSignal)
 END FUNCTION
 
 ' How far the current sweep's light fell over its first segment (0 for a

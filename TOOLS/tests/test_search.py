@@ -235,6 +235,32 @@ def test_a_short_bright_sweep_that_only_falls_gets_the_whole_sweep(program):
     assert highest_elevation(run) > 60.0
 
 
+def test_a_last_shell_that_sees_no_light_gets_the_elevation_swept_again(program):
+    """Worn arm, LEDs 28 times as bright as its own, a point at azimuth
+    -20, elevation 18.8.  The aged cell's lag put the peak seen on the way
+    to the first row at azimuth -51; the elevation sweep there peaked 12
+    degrees above the point, and the climb's first azimuth sweep found the
+    light 35 degrees away.  The last sweeps, 12 degrees off in elevation,
+    saw only the room, and the hand ended 7 in from the point.  Now a last
+    azimuth sweep that sees no light has the first shell sweep its
+    elevation again, where its azimuth sweep found the light."""
+    run = search_at(program, "worn", 504, shell_point(-20.0, 18.8), leds={"intensity_cd": 10.0})
+    assert run.verdict.success, run.verdict.text()
+    assert "climb 1 of 2: elevation" in phases(run)
+
+
+def test_the_last_sweeps_follow_light_beyond_their_ends(program):
+    """Same arm and LEDs, a point at azimuth -20, elevation 46.3.  The
+    climb's first shell put the light 10 degrees off in azimuth; the last
+    azimuth sweep (+-3 degrees) found its peak at its start twice and
+    could move no further, and the hand ended 0.86 in off.  Now the last
+    sweeps may be moved, while they see light, as far as the first
+    shell's could have been off, and a peak located within SWEDGEDEG of a
+    sweep's end counts as at the end."""
+    run = search_at(program, "worn", 505, shell_point(-20.0, 46.3), leds={"intensity_cd": 10.0})
+    assert run.verdict.success, run.verdict.text()
+
+
 def phases(run) -> list[str]:
     """The phases the status line showed, in order, each once per spell."""
     shown = []
