@@ -767,10 +767,10 @@ END FUNCTION
 ' True when the current sweep's top reading lies more than SWEDGE readings
 ' from either end and stands MINSIGNAL / SWFAINTSHARE (as SwRiseNear!
 ' scales it) above its first and its last reading, so that the peak
-' cannot lie beyond the sweep.  A sweep
-' that starts on the far side of the light falls from its first reading,
-' but the arm starts slowly and the readings are noisy, so its top may be
-' a few readings in; the margin keeps that from counting as inside.
+' cannot lie beyond the sweep.  A sweep that starts on the far side of
+' the light falls from its first reading, but the arm starts slowly and
+' the readings are noisy, so its top may be a few readings in; the
+' margin keeps that from counting as inside.
 FUNCTION SwTopInside% ()
     DIM margin!
     SwTopInside% = 0
@@ -1095,10 +1095,11 @@ END SUB
 ' by a faint rise (MINSIGNAL / SWFAINTSHARE, as SwRiseNear! scales it),
 ' it is the reading that rose most instead (a climb sweep whose peak lies
 ' beyond its end rises to the end, and must be moved that way), or, when
-' no reading stands that faint rise above the first, the first: the sweep began at or past the peak and falls from its
-' start (the arm starts slowly, so its top may be a few readings in), and
-' must be moved back, not towards a blip of noise further on.  Top, TopAt
-' and FloorBefore are set to the one taken.
+' no reading stands that faint rise above the first, the first: the
+' sweep began at or past the peak and falls from its start (the arm
+' starts slowly, so its top may be a few readings in), and must be moved
+' back, not towards a blip of noise further on.  Top, TopAt and
+' FloorBefore are set to the one taken.
 SUB SwPeak (az!, el!, strict%)
     DIM k%, prominence!, highest!, faint!
     IF Sweep.Count = 0 THEN EXIT SUB
