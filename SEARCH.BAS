@@ -2783,11 +2783,12 @@ END FUNCTION
 ' azimuth and an elevation sweep on the second, each centred on the last
 ' estimate; the first shell sweeps the elevation again if the second
 ' shell's azimuth sweep sees no light.  Leaves the refined estimate in
-' az!, el!.  confirmed% is false
-' when the first shell's sweep saw no light: first light was fooled (by
-' drifting room light, say) and must go on.  Near the point the cell is
-' near its top and the peak shows as a small rise in counts, so only the
-' first shell is asked to confirm.
+' az!, el!.  confirmed% is false when the first shell's sweep saw no
+' light (first light was fooled, by drifting room light, say) or the
+' second shell still sees none after that (the light is lost: LEDs that
+' died, say), and first light must go on.  Near the point the cell is
+' near its top and the peak shows as a small rise in counts, so the
+' second shell only has to see the light at all.
 FUNCTION SwClimb% (az!, el!, confirmed%)
     DIM status%
     confirmed% = 0
@@ -2806,6 +2807,12 @@ FUNCTION SwClimb% (az!, el!, confirmed%)
             status% = SwCentred%(0, az!, el!, Setting.Reach - SWCLIMBDEPTH1, SWCLIMBWIDTH1, ROBAUTOSPEED)
             SwShow "climb 2 of 2"
             IF status% = ROBOK THEN status% = SwFineSweep%(-1, Setting.AzLeds, az!, el!)
+            ' Still nothing: the light is lost, and first light goes on.
+            IF status% = ROBOK AND NOT SwStandsOut% THEN
+                confirmed% = 0
+                SwClimb% = SwLight%(Setting.Leds)
+                EXIT FUNCTION
+            END IF
         END IF
         IF status% = ROBOK THEN status% = SwFineSweep%(0, Setting.ElLeds, az!, el!)
         IF status% = ROBOK THEN status% = SwLight%(Setting.Leds)
@@ -3832,9 +3839,11 @@ END FUNCTION
 
 ' The tilt nearest tilt! (trying SWLOOKSTEP degrees nearer 0 each time)
 ' that the wrist can give the hand at (az!, el!) on the SCANRADIUS shell;
-' 0 when it can tilt no way towards tilt!.
+' 0 when it can tilt no way towards tilt!.  The tilts it refuses are not
+' news: SwMessage$ is left as it was.
 FUNCTION SwTiltLimit! (az!, el!, tilt!)
-    DIM target AS StepRecord, status%, t!
+    DIM target AS StepRecord, status%, t!, before$
+    before$ = SwMessageText
     t! = tilt!
     DO WHILE ABS(t!) >= SWLOOKSTEP
         status% = SwTargetFor%(az!, el!, Setting.ScanRadius, target)
@@ -3843,6 +3852,7 @@ FUNCTION SwTiltLimit! (az!, el!, tilt!)
         t! = t! - SWLOOKSTEP * SGN(t!)
     LOOP
     IF ABS(t!) < SWLOOKSTEP THEN t! = 0
+    SwMessageText = before$
     SwTiltLimit! = t!
 END FUNCTION
 '==== LIB/MAIN.BAS: SUBs and FUNCTIONs ====

@@ -62,6 +62,7 @@ def test_finds_points_on_the_nominal_bench(program, azimuth, elevation):
                                                      "point": shell_point(azimuth, elevation)}}))
     assert run.result.status == "ended", run.result.message
     assert "TARGET FOUND" in run.transcript
+    assert "Cannot" not in run.transcript        # no stale note from the look's tilt probes
     assert run.verdict.success, run.verdict.text()
 
 
@@ -86,6 +87,23 @@ def test_no_signal_ends_cleanly_with_the_arm_parked(program):
     assert "TARGET FOUND" not in text
     assert "no light found" in text
     assert run.verdict.violations == []
+    assert run.verdict.hand_in[2] > 5.0        # parked well above the table
+
+
+def test_leds_that_die_during_the_climb_are_not_claimed_found(program):
+    """All four LEDs die 22.5 s into the run, just after the climb's first
+    shell has confirmed the light (nominal bench, azimuth 20, elevation
+    18.8).  The last shell then sees only the room, and so does the first
+    shell's elevation swept again; the search used to go on walking on
+    room light and showed TARGET FOUND 12.8 in from the point.  Now the
+    light counts as lost, the other rows find nothing, and the arm parks."""
+    events = [{"t": 22.5, "kind": "dead_led", "led": n} for n in (1, 2, 3, 4)]
+    run = search_at(program, "nominal", 1, shell_point(20.0, 18.8), events=events)
+    assert run.result.status == "ended", run.result.message
+    text = run.transcript
+    assert "climb 1 of 2: elevation" in text
+    assert "TARGET FOUND" not in text
+    assert "no light found" in text
     assert run.verdict.hand_in[2] > 5.0        # parked well above the table
 
 
