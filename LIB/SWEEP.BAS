@@ -49,9 +49,10 @@ DECLARE FUNCTION SwEndPeak% (az!, el!, least!, fromStart%)
 DECLARE FUNCTION SwFallShare! (rise!)
 DECLARE FUNCTION SwFellFromStart% ()
 DECLARE FUNCTION SwFirstFall! ()
-DECLARE FUNCTION SwFineSweep% (alongAzimuth%, pattern%, az!, el!)
+DECLARE FUNCTION SwFineSweep% (alongAzimuth%, pattern%, az!, el!, sawLight%)
 DECLARE FUNCTION SwFirstLight% (row%, found%, az!, el!)
 DECLARE FUNCTION SwGoTo% (az!, el!, radius!)
+DECLARE FUNCTION SwLedCount% (pattern%)
 DECLARE FUNCTION SwLight% (pattern%)
 DECLARE FUNCTION SwLine% (fromAz!, fromEl!, toAz!, toEl!, radius!, sp%, az!, el!)
 DECLARE FUNCTION SwLook% (peakAz!, el!, highEl!, lowEl!, looked%)
@@ -63,7 +64,7 @@ DECLARE FUNCTION SwSawLight% ()
 DECLARE FUNCTION SwRowPeak% (row%, az!, el!, margin!)
 DECLARE FUNCTION SwSegmentOf% (k%)
 DECLARE FUNCTION SwMove% (az!, el!, radius!, tilt!, sp%, sampling%)
-DECLARE FUNCTION SwStandsOut% ()
+DECLARE FUNCTION SwStandsOut% (counts!)
 DECLARE FUNCTION SwStartedOnBump% ()
 DECLARE FUNCTION SwStepNear% (k%)
 DECLARE FUNCTION SwSweepDown% (az!, fromEl!, toEl!, radius!)
@@ -319,15 +320,15 @@ END FUNCTION
 ' near its top and the peak shows as a small rise in counts, so the
 ' second shell only has to see the light at all.
 FUNCTION SwClimb% (az!, el!, confirmed%)
-    DIM status%
+    DIM status%, seen%
     confirmed% = 0
     SwShow "climb 1 of 2"
     status% = SwCentred%(-1, az!, el!, Setting.Reach - SWCLIMBDEPTH1, SWCLIMBWIDTH1, ROBAUTOSPEED)
-    IF status% = ROBOK AND SwStandsOut% THEN
+    IF status% = ROBOK AND SwStandsOut%(Setting.MinSignal) THEN
         confirmed% = -1
         SwShow "climb 2 of 2"
-        status% = SwFineSweep%(-1, Setting.AzLeds, az!, el!)
-        IF status% = ROBOK AND NOT SwStandsOut% THEN
+        status% = SwFineSweep%(-1, Setting.AzLeds, az!, el!, seen%)
+        IF status% = ROBOK AND NOT seen% THEN
             ' No light at all on the last shell, at the azimuth the first
             ' shell has just found: the elevation first light gave is off
             ' (swept far to the side of the light, its peak can lie well
@@ -335,15 +336,15 @@ FUNCTION SwClimb% (az!, el!, confirmed%)
             SwShow "climb 1 of 2: elevation"
             status% = SwCentred%(0, az!, el!, Setting.Reach - SWCLIMBDEPTH1, SWCLIMBWIDTH1, ROBAUTOSPEED)
             SwShow "climb 2 of 2"
-            IF status% = ROBOK THEN status% = SwFineSweep%(-1, Setting.AzLeds, az!, el!)
+            IF status% = ROBOK THEN status% = SwFineSweep%(-1, Setting.AzLeds, az!, el!, seen%)
             ' Still nothing: the light is lost, and first light goes on.
-            IF status% = ROBOK AND NOT SwStandsOut% THEN
+            IF status% = ROBOK AND NOT seen% THEN
                 confirmed% = 0
                 SwClimb% = SwLight%(Setting.Leds)
                 EXIT FUNCTION
             END IF
         END IF
-        IF status% = ROBOK THEN status% = SwFineSweep%(0, Setting.ElLeds, az!, el!)
+        IF status% = ROBOK THEN status% = SwFineSweep%(0, Setting.ElLeds, az!, el!, seen%)
         IF status% = ROBOK THEN status% = SwLight%(Setting.Leds)
     END IF
     SwClimb% = status%
@@ -484,19 +485,29 @@ END FUNCTION
 ' unequal they are; all four would pull the peak towards the brightest,
 ' or away from one that has died (0.13 in at the point on the bench).  A
 ' pair that shows no light (both dead, or an array laid out otherwise)
-' gets the sweep again with all the search's LEDs.
-FUNCTION SwFineSweep% (alongAzimuth%, pattern%, az!, el!)
-    DIM status%, radius!, startAz!, startEl!
+' gets the sweep again with all the search's LEDs.  A pair gives only
+' its share of the light, so it is asked for only its share of MINSIGNAL:
+' with one of the two dead (the worn bench's LED 3, 25 s into each
+' search) the live one still rose 15 counts where the bar for four was
+' 19, and the four that swept again put the peak 0.4 degrees to the
+' side, towards the brighter of the LEDs beside the point.  sawLight% is
+' false when neither sweep saw light.
+FUNCTION SwFineSweep% (alongAzimuth%, pattern%, az!, el!, sawLight%)
+    DIM status%, radius!, startAz!, startEl!, least!
     radius! = Setting.Reach - SWCLIMBDEPTH2
     startAz! = az!
     startEl! = el!
+    least! = Setting.MinSignal
+    IF SwLedCount%(pattern%) < SwLedCount%(Setting.Leds) THEN least! = least! * SwLedCount%(pattern%) / SwLedCount%(Setting.Leds)
     status% = SwLight%(pattern%)
     IF status% = ROBOK THEN status% = SwCentred%(alongAzimuth%, az!, el!, radius!, SWCLIMBWIDTH2, Setting.FineSpeed)
-    IF status% = ROBOK AND pattern% <> Setting.Leds AND NOT SwStandsOut% THEN
+    sawLight% = SwStandsOut%(least!)
+    IF status% = ROBOK AND pattern% <> Setting.Leds AND NOT sawLight% THEN
         az! = startAz!
         el! = startEl!
         status% = SwLight%(Setting.Leds)
         IF status% = ROBOK THEN status% = SwCentred%(alongAzimuth%, az!, el!, radius!, SWCLIMBWIDTH2, Setting.FineSpeed)
+        sawLight% = SwStandsOut%(Setting.MinSignal)
     END IF
     SwFineSweep% = status%
 END FUNCTION
@@ -732,12 +743,12 @@ SUB SwInit (searchStart!, blockReads%, blockSec!, dark!)
 END SUB
 
 ' True when the current sweep's top reading lies inside the sweep and
-' stands MINSIGNAL (as SwRiseNear! scales it) above the lowest reading on
+' stands counts! (as SwRiseNear! scales it) above the lowest reading on
 ' at least one side of it.  A sweep centred near the light may start on
 ' its flank, so one side is enough; room light that only grows has its
 ' top at an end.  Both sides are measured here: SwPeak's FloorBefore
 ' holds the smaller of the two.
-FUNCTION SwStandsOut% ()
+FUNCTION SwStandsOut% (counts!)
     DIM k%, lowestBefore!, lowestAfter!, least!
     SwStandsOut% = 0
     IF NOT SwTopInside% THEN EXIT FUNCTION
@@ -747,7 +758,7 @@ FUNCTION SwStandsOut% ()
         IF k% < Sweep.TopAt AND SwReading(k%) < lowestBefore! THEN lowestBefore! = SwReading(k%)
         IF k% > Sweep.TopAt AND SwReading(k%) < lowestAfter! THEN lowestAfter! = SwReading(k%)
     NEXT k%
-    least! = SwRiseNear!(Sweep.Top, Setting.MinSignal)
+    least! = SwRiseNear!(Sweep.Top, counts!)
     IF Sweep.Top - lowestBefore! >= least! OR Sweep.Top - lowestAfter! >= least! THEN SwStandsOut% = -1
 END FUNCTION
 
@@ -784,6 +795,16 @@ FUNCTION SwTopInside% ()
     IF Sweep.TopAt <= SWEDGE OR Sweep.TopAt > Sweep.Count - SWEDGE THEN EXIT FUNCTION
     margin! = SwRiseNear!(Sweep.Top, Setting.MinSignal / SWFAINTSHARE)
     IF Sweep.Top - SwReading(1) >= margin! AND Sweep.Top - SwReading(Sweep.Count) >= margin! THEN SwTopInside% = -1
+END FUNCTION
+
+' How many of the four LEDs port C pattern pattern% lights.
+FUNCTION SwLedCount% (pattern%)
+    DIM count%
+    IF pattern% AND LED1 THEN count% = count% + 1
+    IF pattern% AND LED2 THEN count% = count% + 1
+    IF pattern% AND LED3 THEN count% = count% + 1
+    IF pattern% AND LED4 THEN count% = count% + 1
+    SwLedCount% = count%
 END FUNCTION
 
 ' Lights the LEDs of port C pattern pattern%; SWSENSORFAIL (with the

@@ -351,6 +351,24 @@ def test_a_pair_that_shows_no_light_gets_its_sweep_again_with_all_leds(program):
     assert patterns[patterns.index(160):patterns.index(160) + 3] == [160, 240, 80], patterns
 
 
+def test_a_pair_with_a_dead_led_is_asked_only_for_its_share_of_the_light(program):
+    """Worn bench, the second bench set's point at azimuth -61.2, elevation
+    1.1 (its seeds).  LED 3 dies 25 s into every worn run, so the last
+    azimuth sweep's pair (LEDs 1 and 3) is LED 1 alone; here it also ran 2
+    degrees below the point, and its rise of 15 counts fell short of the
+    19 asked of all four LEDs.  The sweep went again with all four, whose
+    uneven LEDs beside the point pulled its peak 0.4 degrees aside: the
+    hand ended 0.29 in from the point.  A pair is asked for its share of
+    MINSIGNAL (two LEDs of four: half), and the elevation sweep's pair
+    follows it directly."""
+    run = operator_search(load_profile("worn").with_overrides({"seeds": {"master": 23, "target": 7001}}),
+                          program=program)
+    assert run.verdict.success, run.verdict.text()
+    patterns = _led_patterns(run)
+    assert patterns[patterns.index(160) + 1] == 80, patterns
+    assert run.verdict.hand_error_in < 0.2
+
+
 def test_a_climb_sweep_that_starts_past_the_peak_is_moved(program):
     """Worn bench: first light put this point 20 degrees off, so the 13 in
     sweep started 8 degrees past the peak, on its far flank, and fell from
