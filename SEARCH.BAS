@@ -3255,17 +3255,24 @@ END FUNCTION
 
 ' True when the current sweep's top reading lies more than SWEDGE readings
 ' from either end and stands MINSIGNAL / SWFAINTSHARE (as SwRiseNear!
-' scales it) above its first and its last reading, so that the peak
-' cannot lie beyond the sweep.  A sweep that starts on the far side of
-' the light falls from its first reading, but the arm starts slowly and
-' the readings are noisy, so its top may be a few readings in; the
-' margin keeps that from counting as inside.
+' scales it) above the lowest reading before it and above its last
+' reading, so that the peak cannot lie beyond the sweep.  A sweep that
+' starts on the far side of the light falls from its first reading, but
+' the arm starts slowly and the readings are noisy, so its top may be a
+' few readings in; the margin keeps that from counting as inside.  The
+' lowest reading before the top, not the first: a slow cell that saw the
+' light on the move to the sweep's start still glows there, and its
+' readings fall before the light rises to the top.
 FUNCTION SwTopInside% ()
-    DIM margin!
+    DIM k%, margin!, lowestBefore!
     SwTopInside% = 0
     IF Sweep.TopAt <= SWEDGE OR Sweep.TopAt > Sweep.Count - SWEDGE THEN EXIT FUNCTION
     margin! = SwRiseNear!(Sweep.Top, Setting.MinSignal / SWFAINTSHARE)
-    IF Sweep.Top - SwReading(1) >= margin! AND Sweep.Top - SwReading(Sweep.Count) >= margin! THEN SwTopInside% = -1
+    lowestBefore! = Sweep.Top
+    FOR k% = 1 TO Sweep.TopAt - 1
+        IF SwReading(k%) < lowestBefore! THEN lowestBefore! = SwReading(k%)
+    NEXT k%
+    IF Sweep.Top - lowestBefore! >= margin! AND Sweep.Top - SwReading(Sweep.Count) >= margin! THEN SwTopInside% = -1
 END FUNCTION
 
 ' How many of the four LEDs port C pattern pattern% lights.
