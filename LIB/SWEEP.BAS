@@ -56,6 +56,7 @@ DECLARE FUNCTION SwLedCount% (pattern%)
 DECLARE FUNCTION SwLight% (pattern%)
 DECLARE FUNCTION SwLine% (fromAz!, fromEl!, toAz!, toEl!, radius!, sp%, az!, el!)
 DECLARE FUNCTION SwLook% (peakAz!, el!, highEl!, lowEl!, looked%)
+DECLARE FUNCTION SwLowest! (first%, last%)
 DECLARE FUNCTION SwMessage$ ()
 DECLARE FUNCTION SwPassedClean% ()
 DECLARE FUNCTION SwPassedUnder% ()
@@ -749,17 +750,23 @@ END SUB
 ' top at an end.  Both sides are measured here: SwPeak's FloorBefore
 ' holds the smaller of the two.
 FUNCTION SwStandsOut% (counts!)
-    DIM k%, lowestBefore!, lowestAfter!, least!
+    DIM least!
     SwStandsOut% = 0
     IF NOT SwTopInside% THEN EXIT FUNCTION
-    lowestBefore! = Sweep.Top
-    lowestAfter! = Sweep.Top
-    FOR k% = 1 TO Sweep.Count
-        IF k% < Sweep.TopAt AND SwReading(k%) < lowestBefore! THEN lowestBefore! = SwReading(k%)
-        IF k% > Sweep.TopAt AND SwReading(k%) < lowestAfter! THEN lowestAfter! = SwReading(k%)
-    NEXT k%
     least! = SwRiseNear!(Sweep.Top, counts!)
-    IF Sweep.Top - lowestBefore! >= least! OR Sweep.Top - lowestAfter! >= least! THEN SwStandsOut% = -1
+    IF Sweep.Top - SwLowest!(1, Sweep.TopAt - 1) >= least! THEN SwStandsOut% = -1
+    IF Sweep.Top - SwLowest!(Sweep.TopAt + 1, Sweep.Count) >= least! THEN SwStandsOut% = -1
+END FUNCTION
+
+' The lowest of the current sweep's readings first% to last%, or its top
+' if none is lower (or the range is empty).
+FUNCTION SwLowest! (first%, last%)
+    DIM k%, lowest!
+    lowest! = Sweep.Top
+    FOR k% = first% TO last%
+        IF SwReading(k%) < lowest! THEN lowest! = SwReading(k%)
+    NEXT k%
+    SwLowest! = lowest!
 END FUNCTION
 
 ' Of the readings within SKSTEPSPAN of reading k%, the one where a step
@@ -793,15 +800,11 @@ END FUNCTION
 ' light on the move to the sweep's start still glows there, and its
 ' readings fall before the light rises to the top.
 FUNCTION SwTopInside% ()
-    DIM k%, margin!, lowestBefore!
+    DIM margin!
     SwTopInside% = 0
     IF Sweep.TopAt <= SWEDGE OR Sweep.TopAt > Sweep.Count - SWEDGE THEN EXIT FUNCTION
     margin! = SwRiseNear!(Sweep.Top, Setting.MinSignal / SWFAINTSHARE)
-    lowestBefore! = Sweep.Top
-    FOR k% = 1 TO Sweep.TopAt - 1
-        IF SwReading(k%) < lowestBefore! THEN lowestBefore! = SwReading(k%)
-    NEXT k%
-    IF Sweep.Top - lowestBefore! >= margin! AND Sweep.Top - SwReading(Sweep.Count) >= margin! THEN SwTopInside% = -1
+    IF Sweep.Top - SwLowest!(1, Sweep.TopAt - 1) >= margin! AND Sweep.Top - SwReading(Sweep.Count) >= margin! THEN SwTopInside% = -1
 END FUNCTION
 
 ' How many of the four LEDs port C pattern pattern% lights.
