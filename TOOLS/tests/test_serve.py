@@ -367,9 +367,13 @@ def test_hostile_clients_never_stop_the_stub(stub_factory):
         sock.sendall(b"Z" * 1_000_000)
         sock.setsockopt(socket.SOL_SOCKET, socket.SO_LINGER, b"\x01\x00\x00\x00\x00\x00\x00\x00")
         sock.close()
-    # Still serving both devices, for a fresh client, once the robot's line
-    # has carried what was kept of the floods and the fake robot has sent
-    # off the acknowledgments it owed the random bytes' CRs.
+    # Still serving both devices, for a fresh client, once the stub has seen
+    # all four hostile clients go (the kernel takes a megabyte from sendall
+    # before the stub has read any of it, so until then a flood may still be
+    # booking the robot's line), the line has carried what was kept of the
+    # floods and the fake robot has sent off the acknowledgments it owed the
+    # random bytes' CRs.
+    wait_for(lambda: sum("disconnected" in line for line in log) >= 4, timeout=20.0)
     link = stub.robot_service.link
     wait_for(lambda: link.busy_until < stub.clock.now() and robot.next_to_pc(0.0) is None)
     with connect(stub.sensor_address) as sock:
