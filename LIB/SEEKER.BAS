@@ -111,30 +111,36 @@ END FUNCTION
 ' tail follows), is passed over, since a step's middle also stands above
 ' the line.  Returns first% with height! = 0 when no window fits.
 FUNCTION SkDetrendedPeak% (values!(), first%, last%, halfWidth%, smooth%, maxStep!, height!)
-    DIM k%, lo%, hi%, best%, h!, total#, stepsFrom%, stepsTo%
-    DIM sums#(first% - 1 TO last%), steps%(first% - 1 TO last%)
+    DIM k%, best%, h!, total#, reach%
+    DIM sums#(first% - 1 TO last%), steps%(first% - 1 TO last% + SKSTEPSPAN)
     best% = first%
     height! = 0
     SkDetrendedPeak% = first%
     IF last% - first% < 2 * (halfWidth% + smooth%) OR halfWidth% <= SKSTEPSPAN THEN EXIT FUNCTION
     ' Running sums: of the readings (for the smoothed values) and of the
-    ' steps found so far (for "no step in this window").
-    FOR k% = first% TO last%
+    ' steps found so far (for "no step in this window"; a true comparison
+    ' is -1 in BASIC, so subtracting it counts a step).  The count runs
+    ' on unchanged past the last reading, where the step test of a window
+    ' near the end of the series would look.
+    FOR k% = first% TO first% + SKSTEPSPAN - 1
         total# = total# + values!(k%)
         sums#(k%) = total#
-        steps%(k%) = steps%(k% - 1)
-        IF k% - SKSTEPSPAN >= first% THEN
-            IF ABS(values!(k%) - values!(k% - SKSTEPSPAN)) > maxStep! THEN steps%(k%) = steps%(k%) + 1
-        END IF
     NEXT k%
-    FOR k% = first% + halfWidth% + smooth% TO last% - halfWidth% - smooth%
-        lo% = k% - halfWidth%
-        hi% = k% + halfWidth%
-        stepsFrom% = lo% - smooth% - 1
-        stepsTo% = hi% + smooth% + SKSTEPSPAN
-        IF stepsTo% > last% THEN stepsTo% = last%
-        IF steps%(stepsTo%) = steps%(stepsFrom%) THEN
-            h! = (2 * (sums#(k% + smooth%) - sums#(k% - smooth% - 1)) - (sums#(lo% + smooth%) - sums#(lo% - smooth% - 1)) - (sums#(hi% + smooth%) - sums#(hi% - smooth% - 1))) / (2 * (2 * smooth% + 1))
+    FOR k% = first% + SKSTEPSPAN TO last%
+        total# = total# + values!(k%)
+        sums#(k%) = total#
+        steps%(k%) = steps%(k% - 1) - (ABS(values!(k%) - values!(k% - SKSTEPSPAN)) > maxStep!)
+    NEXT k%
+    FOR k% = last% + 1 TO last% + SKSTEPSPAN
+        steps%(k%) = steps%(last%)
+    NEXT k%
+    ' Reading j%'s smoothed value is (sums#(j% + smooth%) - sums#(j% -
+    ' smooth% - 1)) / (2 * smooth% + 1).  The window at k% reaches reach%
+    ' readings either side of it, and its step test SKSTEPSPAN further.
+    reach% = halfWidth% + smooth%
+    FOR k% = first% + reach% TO last% - reach%
+        IF steps%(k% + reach% + SKSTEPSPAN) = steps%(k% - reach% - 1) THEN
+            h! = (2 * (sums#(k% + smooth%) - sums#(k% - smooth% - 1)) - (sums#(k% - halfWidth% + smooth%) - sums#(k% - reach% - 1)) - (sums#(k% + reach%) - sums#(k% + halfWidth% - smooth% - 1))) / (2 * (2 * smooth% + 1))
             IF h! > height! THEN
                 height! = h!
                 best% = k%
@@ -256,25 +262,41 @@ END FUNCTION
 ' sweep, has no drop after it and no prominence.  Returns first% with
 ' prominence! = 0 when no reading stands out at all.
 FUNCTION SkProminentPeak% (values!(), first%, last%, prominence!)
-    DIM k%, best%, lowest!, drop!
-    DIM after!(first% TO last%)
-    lowest! = values!(last%)
-    FOR k% = last% TO first% STEP -1
-        IF values!(k%) < lowest! THEN lowest! = values!(k%)
-        after!(k%) = lowest!
+    DIM k%, best%, low%, lowest!, drop!, lateBest%, late!
+    ' Every reading up to the lowest of all has that one after it, so its
+    ' smaller drop is the one to the lowest reading before it; every
+    ' reading past it, the one to the lowest after it.  So one pass runs
+    ' forward to the lowest reading and one back to it from the end.  Of
+    ' readings that stand out equally, the first is taken.
+    low% = first%
+    FOR k% = first% + 1 TO last%
+        IF values!(k%) < values!(low%) THEN low% = k%
     NEXT k%
     best% = first%
     prominence! = 0
     lowest! = values!(first%)
-    FOR k% = first% TO last%
+    FOR k% = first% + 1 TO low%
         IF values!(k%) < lowest! THEN lowest! = values!(k%)
         drop! = values!(k%) - lowest!
-        IF values!(k%) - after!(k%) < drop! THEN drop! = values!(k%) - after!(k%)
         IF drop! > prominence! THEN
             prominence! = drop!
             best% = k%
         END IF
     NEXT k%
+    late! = 0
+    lowest! = values!(last%)
+    FOR k% = last% - 1 TO low% + 1 STEP -1
+        IF values!(k%) < lowest! THEN lowest! = values!(k%)
+        drop! = values!(k%) - lowest!
+        IF drop! >= late! THEN
+            late! = drop!
+            lateBest% = k%
+        END IF
+    NEXT k%
+    IF late! > prominence! THEN
+        prominence! = late!
+        best% = lateBest%
+    END IF
     SkProminentPeak% = best%
 END FUNCTION
 
@@ -328,38 +350,43 @@ END FUNCTION
 ' before, and every later reading is lowered by the height.  steps% counts
 ' the steps.
 SUB SkRemoveSteps (values!(), first%, last%, minJump!, steps%)
-    DIM k%, best%, j%, jump!, bestJump!, height!, settled%
+    DIM k%, best%, j%, jump!, bestJump!, height!, settled%, lastK%
     steps% = 0
+    lastK% = last% - 3 * SKSTEPSPAN
     k% = first% + 3 * SKSTEPSPAN
-    DO WHILE k% + 3 * SKSTEPSPAN <= last%
-        IF values!(k%) - values!(k% - SKSTEPSPAN) > minJump! THEN
-            ' The positions with a large rise run together: of those that
-            ' are steps, the largest rise spans the whole of it.
-            best% = 0
-            bestJump! = 0
-            DO WHILE k% + 3 * SKSTEPSPAN <= last%
-                jump! = values!(k%) - values!(k% - SKSTEPSPAN)
-                IF jump! <= minJump! THEN EXIT DO
-                IF jump! > bestJump! THEN
-                    IF SkIsStep%(values!(), k%, jump!, minJump!) THEN
-                        best% = k%
-                        bestJump! = jump!
-                    END IF
+    DO
+        ' On to the next rise of more than minJump!.
+        FOR j% = k% TO lastK%
+            IF values!(j%) - values!(j% - SKSTEPSPAN) > minJump! THEN EXIT FOR
+        NEXT j%
+        IF j% > lastK% THEN EXIT DO
+        ' The positions with a large rise run together: of those that
+        ' are steps, the largest rise spans the whole of it.
+        k% = j%
+        best% = 0
+        bestJump! = 0
+        DO WHILE k% <= lastK%
+            jump! = values!(k%) - values!(k% - SKSTEPSPAN)
+            IF jump! <= minJump! THEN EXIT DO
+            IF jump! > bestJump! THEN
+                IF SkIsStep%(values!(), k%, jump!, minJump!) THEN
+                    best% = k%
+                    bestJump! = jump!
                 END IF
-                k% = k% + 1
-            LOOP
-            IF best% > 0 THEN
-                settled% = best% + 2 * SKSTEPSPAN
-                height! = values!(settled%) - values!(best% - SKSTEPSPAN)
-                FOR j% = best% - SKSTEPSPAN + 1 TO settled% - 1
-                    values!(j%) = values!(best% - SKSTEPSPAN)
-                NEXT j%
-                FOR j% = settled% TO last%
-                    values!(j%) = values!(j%) - height!
-                NEXT j%
-                steps% = steps% + 1
-                k% = settled%
             END IF
+            k% = k% + 1
+        LOOP
+        IF best% > 0 THEN
+            settled% = best% + 2 * SKSTEPSPAN
+            height! = values!(settled%) - values!(best% - SKSTEPSPAN)
+            FOR j% = best% - SKSTEPSPAN + 1 TO settled% - 1
+                values!(j%) = values!(best% - SKSTEPSPAN)
+            NEXT j%
+            FOR j% = settled% TO last%
+                values!(j%) = values!(j%) - height!
+            NEXT j%
+            steps% = steps% + 1
+            k% = settled%
         END IF
         k% = k% + 1
     LOOP

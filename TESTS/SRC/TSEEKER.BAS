@@ -189,6 +189,20 @@ SUB TestProminentPeak
     k% = SkProminentPeak%(v!(), 1, SAMPLES, p!)
     Check (k% = 1), "nothing stands out of a steady rise: got" + STR$(k%)
     CheckNear CDBL(p!), 0#, .001#, "no prominence in a steady rise"
+    ' Two bumps of 50 on a level of 100, either side of a dip to 50: each
+    ' stands out by 50, and the first is taken; lifted by 10, the second.
+    FOR k% = 1 TO SAMPLES
+        v!(k%) = 100
+    NEXT k%
+    v!(5) = 150
+    v!(10) = 50
+    v!(15) = 150
+    k% = SkProminentPeak%(v!(), 1, SAMPLES, p!)
+    Check (k% = 5), "of two bumps standing out equally, the first: got" + STR$(k%)
+    v!(15) = 160
+    k% = SkProminentPeak%(v!(), 1, SAMPLES, p!)
+    Check (k% = 15), "the bump after the dip, now standing out more: got" + STR$(k%)
+    CheckNear CDBL(p!), 60#, .001#, "its prominence, down to the level after it"
 END SUB
 
 ' A lamp switched on is a step: taken out, every later reading is lowered
