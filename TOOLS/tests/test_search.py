@@ -515,8 +515,10 @@ def test_an_elevation_sweep_that_began_on_the_bump_is_swept_again_from_higher(pr
     height) shows no rise, only a fall of 150 counts over the first 12
     degrees.  With the faint row's stop (the test above) the search then
     went on to two more rows (57 s).  Such a sweep is now swept again
-    from 10 degrees above ELMAX (39 s)."""
-    run = search_at(program, "reflection", 311, shell_point(5.0, 60.0))
+    from 10 degrees above ELMAX.  (Which seeds start the sweep on the
+    bump depends on where the row stopped: seed 311 did until the rows'
+    segments grew from 12 to 18 degrees, seed 301 does now.)"""
+    run = search_at(program, "reflection", 301, shell_point(5.0, 60.0))
     assert run.verdict.success, run.verdict.text()
     assert highest_elevation(run) > 67.0
     assert "to row 2" not in run.transcript
