@@ -747,12 +747,12 @@ CONST SWSENSORFAIL = 102
 ' after the peak; a peak counts as passed once the light has fallen back
 ' by this share of its rise.
 CONST SWSEGMENTDEG = 12
-' A row's segments are longer: every segment's end costs about 0.1 s
+' A row's segments are longer: every segment's end costs about 0.12 s
 ' (the arm slows to a stop and starts again, the acknowledgment and the
 ' next command cross the line), and a row covers up to 176 degrees, while
 ' a longer segment only makes the stop after the peak come half a segment
 ' (at 20 degrees a second) later on average.  Over a row of L degrees
-' that costs least near SQR(4 * L) degrees: 18 for a row of 80.
+' that costs least near SQR(5 * L) degrees: 17 for a row of 60.
 CONST SWROWSEGDEG = 18
 CONST SWDROPSHARE = .4
 ' A lamp switched on after a sweep's peak is looked for up to this many
