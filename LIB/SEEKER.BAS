@@ -265,9 +265,11 @@ FUNCTION SkProminentPeak% (values!(), first%, last%, prominence!)
     DIM k%, best%, low%, lowest!, drop!, lateBest%, late!
     ' Every reading up to the lowest of all has that one after it, so its
     ' smaller drop is the one to the lowest reading before it; every
-    ' reading past it, the one to the lowest after it.  So one pass runs
-    ' forward to the lowest reading and one back to it from the end.  Of
-    ' readings that stand out equally, the first is taken.
+    ' reading past it, the one to the lowest after it.  So after a pass
+    ' that finds the lowest reading, one runs forward to it and one back
+    ' to it from the end, each keeping its own lowest so far.  Of readings
+    ' that stand out equally the first is taken: the backward pass keeps
+    ' the last it meets (>=), and the forward pass wins a tie.
     low% = first%
     FOR k% = first% + 1 TO last%
         IF values!(k%) < values!(low%) THEN low% = k%
