@@ -211,7 +211,7 @@ FUNCTION RunSearch% (started!)
         row% = row% + 1
         status% = SwFirstLight%(row%, found%, az!, el!)
         IF status% = ROBOK AND found% THEN
-            status% = SwClimb%(az!, el!, confirmed%)
+            status% = SwClimb%(az!, el!, Setting.MinSignal, confirmed%)
             found% = confirmed%
         END IF
         IF status% <> ROBOK THEN
@@ -219,6 +219,18 @@ FUNCTION RunSearch% (started!)
             EXIT FUNCTION
         END IF
     LOOP UNTIL found% OR row% = SWROWS
+    IF NOT found% THEN
+        ' A last look with the LEDs switched off and on (SwLedLook%).
+        status% = SwLedLook%(found%, az!, el!)
+        IF status% = ROBOK AND found% THEN
+            status% = SwClimb%(az!, el!, Setting.MinSignal / SWELEVSHARE, confirmed%)
+            found% = confirmed%
+        END IF
+        IF status% <> ROBOK THEN
+            RunSearch% = status%
+            EXIT FUNCTION
+        END IF
+    END IF
     IF NOT found% THEN
         MapNote "No signal anywhere on the shell: are the LEDs connected and facing the arm?"
         ' Parked in front of the robot, well clear of the table (the home

@@ -44,7 +44,7 @@
 DECLARE FUNCTION SwApproach% (az!, el!)
 DECLARE FUNCTION SwBlock% (value!)
 DECLARE FUNCTION SwCentred% (alongAzimuth%, az!, el!, radius!, halfWidth!, sp%)
-DECLARE FUNCTION SwClimb% (az!, el!, confirmed%)
+DECLARE FUNCTION SwClimb% (az!, el!, counts!, confirmed%)
 DECLARE FUNCTION SwEndPeak% (az!, el!, least!, fromStart%)
 DECLARE FUNCTION SwFallShare! (rise!)
 DECLARE FUNCTION SwFellFromStart% ()
@@ -53,6 +53,8 @@ DECLARE FUNCTION SwFineSweep% (alongAzimuth%, pattern%, az!, el!, sawLight%)
 DECLARE FUNCTION SwFirstLight% (row%, found%, az!, el!)
 DECLARE FUNCTION SwGoTo% (az!, el!, radius!)
 DECLARE FUNCTION SwLedCount% (pattern%)
+DECLARE FUNCTION SwLedLook% (found%, az!, el!)
+DECLARE FUNCTION SwLevel% (level!)
 DECLARE FUNCTION SwLight% (pattern%)
 DECLARE FUNCTION SwLine% (fromAz!, fromEl!, toAz!, toEl!, radius!, sp%, az!, el!)
 DECLARE FUNCTION SwLook% (peakAz!, el!, highEl!, lowEl!, looked%)
@@ -183,6 +185,13 @@ CONST SWRECENTRES = 2
 ' first is SCANELEV), until one sees light that the climb confirms.  The
 ' low row comes before the high one because more of the shell lies low.
 CONST SWROWS = 3
+' The last look before the search gives up (SwLedLook%): the LEDs are
+' switched off for SWLEDOFFSEC (the cell forgets more light within
+' 250-600 ms), on for SWLEDONSEC (it answers more light within 15-40 ms),
+' and each level is the mean of SWLEDBLOCKS readings.
+CONST SWLEDOFFSEC = 1.5
+CONST SWLEDONSEC = .2
+CONST SWLEDBLOCKS = 8
 ' A row's faintest rise worth an elevation sweep: MINSIGNAL over this.
 CONST SWFAINTSHARE = 4
 ' The rise an elevation sweep must see: MINSIGNAL over this.
@@ -324,15 +333,17 @@ END FUNCTION
 ' az!, el!.  confirmed% is false when the first shell's sweep saw no
 ' light (first light was fooled, by drifting room light, say) or the
 ' second shell still sees none after that (the light is lost: LEDs that
-' died, say), and first light must go on.  Near the point the cell is
-' near its top and the peak shows as a small rise in counts, so the
-' second shell only has to see the light at all.
-FUNCTION SwClimb% (az!, el!, confirmed%)
+' died, say), and first light must go on.  The first shell's sweep must
+' see the light stand out by counts! (MINSIGNAL after a row, less after
+' SwLedLook%, which has told the LEDs' light from the room's).  Near the
+' point the cell is near its top and the peak shows as a small rise in
+' counts, so the second shell only has to see the light at all.
+FUNCTION SwClimb% (az!, el!, counts!, confirmed%)
     DIM status%, seen%
     confirmed% = 0
     SwShow "climb 1 of 2"
     status% = SwCentred%(-1, az!, el!, Setting.Reach - SWCLIMBDEPTH1, SWCLIMBWIDTH1, ROBAUTOSPEED)
-    IF status% = ROBOK AND SwStandsOut%(Setting.MinSignal) THEN
+    IF status% = ROBOK AND SwStandsOut%(counts!) THEN
         confirmed% = -1
         SwShow "climb 2 of 2"
         status% = SwFineSweep%(-1, Setting.AzLeds, az!, el!, seen%)
@@ -833,6 +844,63 @@ FUNCTION SwLight% (pattern%)
         SwMessageText = AdcMessage$
         SwLight% = SWSENSORFAIL
     END IF
+END FUNCTION
+
+' The last look before the search gives up, where the hand is (at the end
+' of the last row, an end of the region searched).  A point at a corner
+' of the region, far along the row and far above it, adds only a faint
+' bump that rides on the room light's own rise towards the row's end
+' (drift, and the ceiling lamps), and in a bright room no row takes that
+' for light.  Switching the LEDs off and on again takes the room light
+' out: what the readings lose while the LEDs are off, against the mean of
+' the levels before and after (so that a steady drift cancels), is the
+' LEDs' own light.  If it reaches MINSIGNAL / SWFAINTSHARE, an elevation
+' sweep from the top there follows, as after a row; found% is true when
+' it saw the light rise.  The LEDs' light being known for theirs, the
+' climb then asks its first shell for half of MINSIGNAL (SWELEVSHARE),
+' as first light's elevation sweep does.
+FUNCTION SwLedLook% (found%, az!, el!)
+    DIM status%, before!, dark!, after!, radius!, floorEl!
+    found% = 0
+    SwShow "first light: LEDs off and on"
+    status% = SwLevel%(before!)
+    IF status% = ROBOK THEN status% = SwLight%(LEDNONE)
+    IF status% = ROBOK THEN
+        AdcWait SWLEDOFFSEC
+        status% = SwLevel%(dark!)
+    END IF
+    IF status% = ROBOK THEN status% = SwLight%(Setting.Leds)
+    IF status% = ROBOK THEN
+        AdcWait SWLEDONSEC
+        status% = SwLevel%(after!)
+    END IF
+    SwLedLook% = status%
+    IF status% <> ROBOK THEN EXIT FUNCTION
+    IF (before! + after!) / 2 - dark! < Setting.MinSignal / SWFAINTSHARE THEN EXIT FUNCTION
+    az! = SkClamp!(Sweep.Az, -Setting.AzLimit, Setting.AzLimit)
+    SwShow "first light: elevation sweep"
+    radius! = Setting.Reach - SWCLIMBDEPTH1
+    floorEl! = SkLowestElevation!(radius!, Setting.MinHeight, KINSHOULDERHEIGHT)
+    status% = SwSweepDown%(az!, Setting.ElMax + SWHIGHMARGIN, floorEl!, radius!)
+    SwLedLook% = status%
+    IF status% <> ROBOK THEN EXIT FUNCTION
+    SwElevationPeak az!, el!
+    found% = Sweep.Top - Sweep.FloorBefore >= Setting.MinSignal / SWELEVSHARE
+END FUNCTION
+
+' The light where the hand stands: the mean of SWLEDBLOCKS readings.
+FUNCTION SwLevel% (level!)
+    DIM k%, status%, value!, total!
+    FOR k% = 1 TO SWLEDBLOCKS
+        status% = SwBlock%(value!)
+        IF status% <> ROBOK THEN
+            SwLevel% = status%
+            EXIT FUNCTION
+        END IF
+        total! = total! + value!
+    NEXT k%
+    level! = total! / SWLEDBLOCKS
+    SwLevel% = ROBOK
 END FUNCTION
 
 ' One climb sweep: to the start pose, then a single sampled segment to the
