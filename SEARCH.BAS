@@ -321,7 +321,6 @@ DECLARE FUNCTION SwFirstLight% (row%, found%, az!, el!)
 DECLARE FUNCTION SwGoTo% (az!, el!, radius!)
 DECLARE FUNCTION SwLedCount% (pattern%)
 DECLARE FUNCTION SwLedLook% (found%, az!, el!)
-DECLARE FUNCTION SwLevel% (level!)
 DECLARE FUNCTION SwLight% (pattern%)
 DECLARE FUNCTION SwLine% (fromAz!, fromEl!, toAz!, toEl!, radius!, sp%, az!, el!)
 DECLARE FUNCTION SwLook% (peakAz!, el!, highEl!, lowEl!, looked%)
@@ -836,12 +835,8 @@ CONST SWRECENTRES = 2
 ' first is SCANELEV), until one sees light that the climb confirms.  The
 ' low row comes before the high one because more of the shell lies low.
 CONST SWROWS = 3
-' The last look before the search gives up (SwLedLook%): the LEDs are
-' switched off for SWLEDOFFSEC (the cell forgets more light within
-' 250-600 ms), on for SWLEDONSEC (it answers more light within 15-40 ms),
-' and each level is the mean of SWLEDBLOCKS readings.
-CONST SWLEDOFFSEC = 1.5
-CONST SWLEDONSEC = .2
+' The last look before the search gives up (SwLedLook%): each level of
+' its synchronous read is the mean of this many readings' conversions.
 CONST SWLEDBLOCKS = 8
 ' A row's faintest rise worth an elevation sweep: MINSIGNAL over this.
 CONST SWFAINTSHARE = 4
@@ -3351,32 +3346,27 @@ END FUNCTION
 ' of the region, far along the row and far above it, adds only a faint
 ' bump that rides on the room light's own rise towards the row's end
 ' (drift, and the ceiling lamps), and in a bright room no row takes that
-' for light.  Switching the LEDs off and on again takes the room light
-' out: what the readings lose while the LEDs are off, against the mean of
-' the levels before and after (so that a steady drift cancels), is the
-' LEDs' own light.  If it reaches MINSIGNAL / SWFAINTSHARE, an elevation
-' sweep from the top there follows, as after a row; found% is true when
-' it saw the light rise.  The LEDs' light being known for theirs, the
-' climb then asks its first shell for half of MINSIGNAL (SWELEVSHARE),
-' as first light's elevation sweep does.
+' for light.  A synchronous read (AdcReadSync%: the LEDs on, then off)
+' takes the room light out and leaves the LEDs' own light.  If that
+' reaches MINSIGNAL / SWFAINTSHARE, an elevation sweep from the top
+' there follows, as after a row; found% is true when it saw the light
+' rise.  The LEDs' light being known for theirs, the climb then asks its
+' first shell for half of MINSIGNAL (SWELEVSHARE), as first light's
+' elevation sweep does.
 FUNCTION SwLedLook% (found%, az!, el!)
-    DIM status%, before!, dark!, after!, radius!, floorEl!
+    DIM status%, sensed!, radius!, floorEl!
     found% = 0
-    SwShow "first light: LEDs off and on"
-    status% = SwLevel%(before!)
-    IF status% = ROBOK THEN status% = SwLight%(LEDNONE)
-    IF status% = ROBOK THEN
-        AdcWait SWLEDOFFSEC
-        status% = SwLevel%(dark!)
-    END IF
-    IF status% = ROBOK THEN status% = SwLight%(Setting.Leds)
-    IF status% = ROBOK THEN
-        AdcWait SWLEDONSEC
-        status% = SwLevel%(after!)
+    SwShow "first light: LEDs on and off"
+    status% = AdcReadSync%(Setting.Leds, SWLEDBLOCKS * Sweep.BlockReads, sensed!)
+    ' A clipped reading still tells the LEDs' light apart.
+    IF status% = ADCOK OR status% = ADCOVERLOAD THEN
+        status% = SwLight%(Setting.Leds)
+    ELSE
+        SwMessageText = AdcMessage$
+        status% = SWSENSORFAIL
     END IF
     SwLedLook% = status%
-    IF status% <> ROBOK THEN EXIT FUNCTION
-    IF (before! + after!) / 2 - dark! < Setting.MinSignal / SWFAINTSHARE THEN EXIT FUNCTION
+    IF status% <> ROBOK OR sensed! < Setting.MinSignal / SWFAINTSHARE THEN EXIT FUNCTION
     az! = SkClamp!(Sweep.Az, -Setting.AzLimit, Setting.AzLimit)
     SwShow "first light: elevation sweep"
     radius! = Setting.Reach - SWCLIMBDEPTH1
@@ -3386,21 +3376,6 @@ FUNCTION SwLedLook% (found%, az!, el!)
     IF status% <> ROBOK THEN EXIT FUNCTION
     SwElevationPeak az!, el!
     found% = Sweep.Top - Sweep.FloorBefore >= Setting.MinSignal / SWELEVSHARE
-END FUNCTION
-
-' The light where the hand stands: the mean of SWLEDBLOCKS readings.
-FUNCTION SwLevel% (level!)
-    DIM k%, status%, value!, total!
-    FOR k% = 1 TO SWLEDBLOCKS
-        status% = SwBlock%(value!)
-        IF status% <> ROBOK THEN
-            SwLevel% = status%
-            EXIT FUNCTION
-        END IF
-        total! = total! + value!
-    NEXT k%
-    level! = total! / SWLEDBLOCKS
-    SwLevel% = ROBOK
 END FUNCTION
 
 ' One climb sweep: to the start pose, then a single sampled segment to the
@@ -4071,7 +4046,7 @@ END FUNCTION
 
 ' One search, timed from started! (TIMER when the start key was read).
 FUNCTION RunSearch% (started!)
-    DIM status%, found%, confirmed%, row%, az!, el!, elapsed!, lowest!
+    DIM status%, found%, confirmed%, row%, az!, el!, elapsed!, lowest!, counts!
     DIM target AS StepRecord, pose AS PoseRecord
     CLS
     ShowTitle
@@ -4083,32 +4058,28 @@ FUNCTION RunSearch% (started!)
         RunSearch% = status%
         EXIT FUNCTION
     END IF
-    ' First light row by row, until the climb confirms what a row saw.
+    ' First light row by row, until the climb confirms what a row saw;
+    ' after the last row, a look with the LEDs switched off and on, whose
+    ' light is known to be the LEDs', so that the climb asks less of it.
     row% = 0
     DO
         row% = row% + 1
-        status% = SwFirstLight%(row%, found%, az!, el!)
+        counts! = Setting.MinSignal
+        IF row% <= SWROWS THEN
+            status% = SwFirstLight%(row%, found%, az!, el!)
+        ELSE
+            status% = SwLedLook%(found%, az!, el!)
+            counts! = Setting.MinSignal / SWELEVSHARE
+        END IF
         IF status% = ROBOK AND found% THEN
-            status% = SwClimb%(az!, el!, Setting.MinSignal, confirmed%)
+            status% = SwClimb%(az!, el!, counts!, confirmed%)
             found% = confirmed%
         END IF
         IF status% <> ROBOK THEN
             RunSearch% = status%
             EXIT FUNCTION
         END IF
-    LOOP UNTIL found% OR row% = SWROWS
-    IF NOT found% THEN
-        ' A last look with the LEDs switched off and on (SwLedLook%).
-        status% = SwLedLook%(found%, az!, el!)
-        IF status% = ROBOK AND found% THEN
-            status% = SwClimb%(az!, el!, Setting.MinSignal / SWELEVSHARE, confirmed%)
-            found% = confirmed%
-        END IF
-        IF status% <> ROBOK THEN
-            RunSearch% = status%
-            EXIT FUNCTION
-        END IF
-    END IF
+    LOOP UNTIL found% OR row% > SWROWS
     IF NOT found% THEN
         MapNote "No signal anywhere on the shell: are the LEDs connected and facing the arm?"
         ' Parked in front of the robot, well clear of the table (the home

@@ -193,7 +193,7 @@ END FUNCTION
 
 ' One search, timed from started! (TIMER when the start key was read).
 FUNCTION RunSearch% (started!)
-    DIM status%, found%, confirmed%, row%, az!, el!, elapsed!, lowest!
+    DIM status%, found%, confirmed%, row%, az!, el!, elapsed!, lowest!, counts!
     DIM target AS StepRecord, pose AS PoseRecord
     CLS
     ShowTitle
@@ -205,32 +205,28 @@ FUNCTION RunSearch% (started!)
         RunSearch% = status%
         EXIT FUNCTION
     END IF
-    ' First light row by row, until the climb confirms what a row saw.
+    ' First light row by row, until the climb confirms what a row saw;
+    ' after the last row, a look with the LEDs switched off and on, whose
+    ' light is known to be the LEDs', so that the climb asks less of it.
     row% = 0
     DO
         row% = row% + 1
-        status% = SwFirstLight%(row%, found%, az!, el!)
+        counts! = Setting.MinSignal
+        IF row% <= SWROWS THEN
+            status% = SwFirstLight%(row%, found%, az!, el!)
+        ELSE
+            status% = SwLedLook%(found%, az!, el!)
+            counts! = Setting.MinSignal / SWELEVSHARE
+        END IF
         IF status% = ROBOK AND found% THEN
-            status% = SwClimb%(az!, el!, Setting.MinSignal, confirmed%)
+            status% = SwClimb%(az!, el!, counts!, confirmed%)
             found% = confirmed%
         END IF
         IF status% <> ROBOK THEN
             RunSearch% = status%
             EXIT FUNCTION
         END IF
-    LOOP UNTIL found% OR row% = SWROWS
-    IF NOT found% THEN
-        ' A last look with the LEDs switched off and on (SwLedLook%).
-        status% = SwLedLook%(found%, az!, el!)
-        IF status% = ROBOK AND found% THEN
-            status% = SwClimb%(az!, el!, Setting.MinSignal / SWELEVSHARE, confirmed%)
-            found% = confirmed%
-        END IF
-        IF status% <> ROBOK THEN
-            RunSearch% = status%
-            EXIT FUNCTION
-        END IF
-    END IF
+    LOOP UNTIL found% OR row% > SWROWS
     IF NOT found% THEN
         MapNote "No signal anywhere on the shell: are the LEDs connected and facing the arm?"
         ' Parked in front of the robot, well clear of the table (the home

@@ -86,7 +86,7 @@ def test_no_signal_ends_cleanly_with_the_arm_parked(program):
     text = run.transcript
     assert "TARGET FOUND" not in text
     assert "no light found" in text
-    assert "LEDs off and on" in text           # the last look saw nothing either
+    assert "LEDs on and off" in text           # the last look saw nothing either
     assert run.verdict.violations == []
     assert run.verdict.hand_in[2] > 5.0        # parked well above the table
 
@@ -97,13 +97,13 @@ def test_a_corner_point_hidden_in_bright_room_light_is_found_with_the_leds_switc
     above the third row and near its end.  There the worn LEDs add 12 lux
     to about 95 of room light that grows towards the row's end as well,
     and in a bright room no row takes such a rise for light: the search
-    parked after its three rows (72 s).  Before parking, the LEDs are now
-    switched off and on where the last row ended; what the readings lose
-    is the LEDs' light alone, an elevation sweep from the top there finds
+    parked after its three rows (72 s).  Before parking, a synchronous
+    read (the LEDs on, then off) where the last row ended now gives the
+    LEDs' light alone, an elevation sweep from the top there finds
     the bump, and the climb, asking its first shell for half of MINSIGNAL
-    since the light is known to be the LEDs', ends on the point (81 s)."""
+    since the light is known to be the LEDs', ends on the point (80 s)."""
     run = search_at(program, "worn", 23, [1.749739144890729, 8.940074516934718, 22.622003900297024])
-    assert "LEDs off and on" in run.transcript
+    assert "LEDs on and off" in run.transcript
     assert run.verdict.success, run.verdict.text()
 
 
