@@ -67,7 +67,7 @@ from __future__ import annotations
 import math
 import random
 from dataclasses import dataclass
-from typing import Callable, Optional
+from typing import Callable, NamedTuple, Optional
 
 BASE = 768
 STATUS = 768          # mux/gain write, status read
@@ -106,8 +106,7 @@ class AdCardParams:
         return problems
 
 
-@dataclass(frozen=True)
-class Conversion:
+class Conversion(NamedTuple):
     """One A/D conversion, for the trace."""
     t: float          # sampling instant (the read of 770 that started it)
     channel: int

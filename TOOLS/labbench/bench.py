@@ -198,7 +198,7 @@ class Bench:
             raise ScenarioError(f"{s.name}: {error or type(error).__name__}") from None
         self.optics = Optics(s.section("leds"), s.section("room"), s.section("receiver"),
                              self.target.fixed, target_params.hand_carries, self.robot.pose,
-                             random.Random(seeds["optics"]))
+                             random.Random(seeds["optics"]), pointing_at=self.robot.arm.pointing)
         for event in s.events_of("room_light"):
             self.optics.add_room_light(event.args["lux"], event.t)
         for event in s.events_of("dead_led"):

@@ -90,7 +90,7 @@ def registers_to_angles(registers: Sequence[float],
     positions in the same units.
     """
     s, p0 = geometry.steps_per_radian, geometry.home_offsets
-    return tuple((registers[i] + p0[i]) / s[i] for i in range(5))  # type: ignore[return-value]
+    return tuple([(r + p) / k for r, p, k in zip(registers, p0, s)])  # type: ignore[return-value]
 
 
 def angles_to_registers(angles: Sequence[float],
@@ -130,19 +130,10 @@ def forward(angles: Sequence[float], geometry: ArmGeometry = DEFAULT_GEOMETRY) -
     axis and on the upper side; positive roll turns it by ``R`` about the axis
     towards ``axis x up0``.
     """
-    t1, t2, t3 = angles[0], angles[1], angles[2]
     pitch, roll = pitch_roll(angles)
-    c1, s1 = math.cos(t1), math.sin(t1)
+    c1, s1 = math.cos(angles[0]), math.sin(angles[0])
     cp, sp = math.cos(pitch), math.sin(pitch)
-    h, l1, l2, ll = (geometry.shoulder_height, geometry.upper_arm,
-                     geometry.forearm, geometry.hand_length)
-
-    r_elbow = l1 * math.cos(t2)
-    z_elbow = h + l1 * math.sin(t2)
-    r_wrist = r_elbow + l2 * math.cos(t3)
-    z_wrist = z_elbow + l2 * math.sin(t3)
-    r_tip = r_wrist + ll * cp
-    z_tip = z_wrist + ll * sp
+    r_elbow, z_elbow, r_wrist, z_wrist, r_tip, z_tip = _arm_plane(angles, cp, sp, geometry)
 
     axis = (cp * c1, cp * s1, sp)
     up0 = (-sp * c1, -sp * s1, cp)
@@ -157,6 +148,30 @@ def forward(angles: Sequence[float], geometry: ArmGeometry = DEFAULT_GEOMETRY) -
         wrist=(r_wrist * c1, r_wrist * s1, z_wrist),
         tip=(r_tip * c1, r_tip * s1, z_tip),
         axis=axis, up=up, pitch=pitch, roll=roll)  # type: ignore[arg-type]
+
+
+def pointing(angles: Sequence[float], geometry: ArmGeometry = DEFAULT_GEOMETRY
+             ) -> tuple[Vec3, Vec3]:
+    """``forward``'s tip and axis alone, the same numbers to the last bit: what
+    the optics ask of the arm at every converter reading."""
+    pitch = pitch_roll(angles)[0]
+    c1, s1 = math.cos(angles[0]), math.sin(angles[0])
+    cp, sp = math.cos(pitch), math.sin(pitch)
+    r_tip, z_tip = _arm_plane(angles, cp, sp, geometry)[4:]
+    return (r_tip * c1, r_tip * s1, z_tip), (cp * c1, cp * s1, sp)
+
+
+def _arm_plane(angles: Sequence[float], cp: float, sp: float, geometry: ArmGeometry
+               ) -> tuple[float, float, float, float, float, float]:
+    """(r, z) of the elbow, the wrist and the fingertip in the arm's vertical
+    plane (r from the base axis), for the hand's pitch cosine and sine."""
+    h, l1, l2, ll = (geometry.shoulder_height, geometry.upper_arm,
+                     geometry.forearm, geometry.hand_length)
+    r_elbow = l1 * math.cos(angles[1])
+    z_elbow = h + l1 * math.sin(angles[1])
+    r_wrist = r_elbow + l2 * math.cos(angles[2])
+    z_wrist = z_elbow + l2 * math.sin(angles[2])
+    return r_elbow, z_elbow, r_wrist, z_wrist, r_wrist + ll * cp, z_wrist + ll * sp
 
 
 def forward_from_registers(registers: Sequence[float],

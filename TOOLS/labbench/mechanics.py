@@ -44,7 +44,7 @@ from typing import Optional, Sequence
 
 from . import kinematics
 from .kinematics import DEG, ArmGeometry
-from .pose import HandPose
+from .pose import HandPose, Vec3
 
 JOINT_NAMES = ("base", "shoulder", "elbow", "right wrist", "left wrist", "hand")
 HAND = 5
@@ -396,6 +396,8 @@ class Arm:
         self._times: list[float] = [0.0]
         self._states: list[tuple[float, ...]] = [self._snapshot()]
         self.busy_until = 0.0
+        self._pointed_state: Optional[tuple[float, ...]] = None    # pointing()'s last answer
+        self._pointed: tuple[Vec3, Vec3] = ((0.0, 0.0, 0.0), (0.0, 0.0, 0.0))
 
     # -- the hand --------------------------------------------------------------
     def _free_opening(self, q: Sequence[float]) -> float:
@@ -432,9 +434,7 @@ class Arm:
         if t1 <= t0:
             return b
         f = (t - t0) / (t1 - t0)
-        state = [a[k] + f * (b[k] - a[k]) for k in range(7)]
-        state.append(a[7])
-        return tuple(state)
+        return (*[a[k] + f * (b[k] - a[k]) for k in range(7)], a[7])
 
     def true_steps(self, t: float) -> tuple[float, ...]:
         """True joint positions at ``t`` in register units (half-steps from calibration)."""
@@ -448,6 +448,27 @@ class Arm:
         angles = kinematics.registers_to_angles(state[:5], self.geometry)
         frame = kinematics.forward(angles, self.geometry)
         return HandPose(t=t, joints=angles, grip=state[6], tip=frame.tip, axis=frame.axis, up=frame.up)
+
+    def pointing(self, t: float) -> tuple[Vec3, Vec3]:
+        """(fingertip, hand axis) at ``t``: the same numbers as ``pose(t)``'s,
+        cheaper, for the optics at every converter reading.  In a move, the
+        interpolation of ``_state_at`` and the conversion of
+        ``registers_to_angles`` in one pass; at rest, the answer given last."""
+        times = self._times
+        i = bisect.bisect_right(times, t)
+        if 0 < i < len(times) and times[i] > times[i - 1]:
+            t0, a, b = times[i - 1], self._states[i - 1], self._states[i]
+            f = (t - t0) / (times[i] - t0)
+            g = self.geometry
+            s, p0 = g.steps_per_radian, g.home_offsets
+            angles = [(a[k] + f * (b[k] - a[k]) + p0[k]) / s[k] for k in range(5)]
+            return kinematics.pointing(angles, g)
+        state = self._state_at(t)
+        if state is not self._pointed_state:
+            angles = kinematics.registers_to_angles(state, self.geometry)
+            self._pointed_state = state
+            self._pointed = kinematics.pointing(angles, self.geometry)
+        return self._pointed
 
     # -- motion ----------------------------------------------------------------
     def move(self, t0: float, steps: Sequence[int], rate: float, *,

@@ -246,15 +246,18 @@ def led_cluster(centre: Vec3, axis: Vec3, up_hint: Vec3, params: LedParams
 class Optics:
     """Illuminance at the photocell, from the LEDs, their images and the room.
 
-    ``pose_at(t)`` gives the arm's true pose; ``fixed`` is the transducer at
-    the unknown point.  The A/D card reports LED changes with ``set_leds``.
+    ``pose_at(t)`` gives the arm's true pose, and ``pointing_at(t)``, if
+    given, its fingertip and axis alone, more cheaply (the cell on the hand
+    needs no more, at every reading); ``fixed`` is the transducer at the
+    unknown point.  The A/D card reports LED changes with ``set_leds``.
     Scripted events add lamps (``add_room_light``) or kill LEDs
     (``kill_led``).
     """
 
     def __init__(self, leds: LedParams, room: RoomParams, receiver: ReceiverParams,
                  fixed: FixedTransducer, hand_carries: str,
-                 pose_at: Callable[[float], HandPose], rng: random.Random) -> None:
+                 pose_at: Callable[[float], HandPose], rng: random.Random,
+                 pointing_at: Optional[Callable[[float], tuple[Vec3, Vec3]]] = None) -> None:
         if hand_carries not in ("cell", "leds"):
             raise ValueError("hand_carries must be 'cell' or 'leds'")
         self.leds = leds
@@ -263,6 +266,7 @@ class Optics:
         self.fixed = fixed
         self.hand_carries = hand_carries
         self._pose_at = pose_at
+        self._pointing_at = pointing_at or self._pointing_from_pose
         self._m = cos_power_for_half_angle(leds.half_angle_deg)
         self._n = receiver.acceptance_n
         self._soft2 = leds.size_in ** 2 + receiver.aperture_in ** 2
@@ -272,12 +276,16 @@ class Optics:
         self._flicker_phase = rng.uniform(0.0, 2.0 * math.pi)
         self._drift_phase = rng.uniform(0.0, 2.0 * math.pi)
         self.mirrors = self._mirrors()
+        # Each mirror with its plane's point and normal as floats, for illuminance().
+        self._mirror_planes = [(mirror, *mirror.point, *mirror.normal) for mirror in self.mirrors]
         # LED history: switch times and the lit tuple from each on.
         self._led_times: list[float] = [0.0]
         self._led_states: list[tuple[bool, ...]] = [(False,) * LED_COUNT]
         self._dead_since: list[float] = [0.0 if (i + 1) in leds.dead else math.inf
                                          for i in range(LED_COUNT)]
         self._lamps: list[tuple[float, float]] = []     # (switched on at, lux added)
+        # When lamps switch on and LEDs die, in order (edges() reads them at every reading).
+        self._jumps: list[float] = sorted(d for d in self._dead_since if d < math.inf)
         # With the LEDs at the point, their sources never move: build them once.
         self._fixed_sources = (self._sources(led_cluster(fixed.point, fixed.axis, fixed.up, leds))
                                if hand_carries == "cell" else None)
@@ -299,16 +307,18 @@ class Optics:
             mirrors.append(Mirror(wall_point, normal, self.room.side_wall_reflectance))
         return mirrors
 
-    def _sources(self, leds: Sequence[tuple[Vec3, Vec3]]
-                 ) -> list[list[tuple[Vec3, Vec3, float, Optional[Mirror]]]]:
-        """Per LED: (position, axis, intensity, mirror or None) of it and its images."""
+    def _sources(self, leds: Sequence[tuple[Vec3, Vec3]]) -> list[list[tuple]]:
+        """Per LED, it and its images, each as the flat tuple illuminance()
+        reads: position x, y, z; beam axis x, y, z; intensity times
+        LUX_PER_CD_AT_ONE_INCH; the mirror, or None for the LED itself."""
         per_led = []
         for (pos, axis), intensity in zip(leds, self.led_intensity):
-            sources = [(pos, axis, intensity, None)]
+            sources = [(*pos, *axis, intensity * LUX_PER_CD_AT_ONE_INCH, None)]
             for mirror in self.mirrors:
                 if mirror.in_front(pos):
-                    sources.append((mirror.image(pos), mirror.image_direction(axis),
-                                    intensity * mirror.reflectance, mirror))
+                    sources.append((*mirror.image(pos), *mirror.image_direction(axis),
+                                    intensity * mirror.reflectance * LUX_PER_CD_AT_ONE_INCH,
+                                    mirror))
             per_led.append(sources)
         return per_led
 
@@ -324,22 +334,32 @@ class Optics:
 
     def kill_led(self, number: int, t: float) -> None:
         """LED ``number`` (1-4) gives no light from ``t`` on."""
-        self._dead_since[number - 1] = min(self._dead_since[number - 1], t)
+        if t < self._dead_since[number - 1]:
+            if self._dead_since[number - 1] < math.inf:
+                self._jumps.remove(self._dead_since[number - 1])
+            self._dead_since[number - 1] = t
+            bisect.insort(self._jumps, t)
 
     def add_room_light(self, lux: float, t: float) -> None:
         """A steady lamp adding ``lux`` (at a horizontally facing cell) from ``t`` on."""
         self._lamps.append((t, lux))
+        bisect.insort(self._jumps, t)
 
     def lit_at(self, t: float) -> tuple[bool, ...]:
         """Which LEDs the card drives at ``t`` (a dead LED may be driven and stay dark)."""
+        if t >= self._led_times[-1]:
+            return self._led_states[-1]
         return self._led_states[bisect.bisect_right(self._led_times, t) - 1]
 
     def edges(self, t0: float, t1: float) -> list[float]:
         """Instants in (t0, t1) where the light jumps: LED switches, lamps, LED deaths."""
+        jumps = self._jumps
+        first_jump = bisect.bisect_right(jumps, t0)
+        extra = jumps[first_jump:bisect.bisect_left(jumps, t1)] if first_jump < len(jumps) else []
+        if t0 >= self._led_times[-1]:
+            return extra        # nearly every reading: no LED switched since the one before
         times = self._led_times[bisect.bisect_right(self._led_times, t0):
                                 bisect.bisect_left(self._led_times, t1)]
-        extra = [t for t, _ in self._lamps if t0 < t < t1]
-        extra += [t for t in self._dead_since if t0 < t < t1]
         return sorted(times + extra) if extra else times
 
     @property
@@ -360,48 +380,52 @@ class Optics:
             2.0 * math.pi * room.flicker_hz * t + self._flicker_phase)
         return level * direction * drift * flicker
 
+    def _pointing_from_pose(self, t: float) -> tuple[Vec3, Vec3]:
+        pose = self._pose_at(t)
+        return pose.tip, pose.axis
+
     def receiver_at(self, t: float) -> tuple[Vec3, Vec3]:
         """(position, unit axis) of the photocell at ``t``."""
         if self.hand_carries == "cell":
-            pose = self._pose_at(t)
-            return pose.tip, pose.axis
+            return self._pointing_at(t)
         return self.fixed.point, self.fixed.axis
 
     def illuminance(self, t: float) -> float:
         """Lux reaching the photocell's face at virtual time ``t``."""
-        pose = self._pose_at(t)
         if self.hand_carries == "cell":
-            where, facing = pose.tip, pose.axis
+            where, facing = self._pointing_at(t)
             per_led = self._fixed_sources
         else:
+            pose = self._pose_at(t)
             where, facing = self.fixed.point, self.fixed.axis
             per_led = self._sources(led_cluster(pose.tip, pose.axis, pose.up, self.leds))
         total = self.ambient(t, facing)
         lit = self.lit_at(t)
         if not any(lit):
             return total
-        # A mirror image counts only while the cell is in front of its mirror.
-        hidden = [m for m in self.mirrors if not m.in_front(where)]
-        m, n, soft2 = self._m, self._n, self._soft2
         wx, wy, wz = where
         fx, fy, fz = facing
+        # A mirror image counts only while the cell is in front of its mirror
+        # (Mirror.in_front, written out: this runs at every reading).
+        hidden = [mirror for mirror, px, py, pz, nx, ny, nz in self._mirror_planes
+                  if not (wx - px) * nx + (wy - py) * ny + (wz - pz) * nz > 0.0]
+        m, n, soft2, sqrt, dead_since = self._m, self._n, self._soft2, math.sqrt, self._dead_since
         for i in range(LED_COUNT):
-            if not lit[i] or t >= self._dead_since[i]:
+            if not lit[i] or t >= dead_since[i]:
                 continue
-            for (sx, sy, sz), (ax, ay, az), intensity, mirror in per_led[i]:
+            for sx, sy, sz, ax, ay, az, lux_at_one_inch, mirror in per_led[i]:
                 if hidden and mirror in hidden:
                     continue
                 vx, vy, vz = wx - sx, wy - sy, wz - sz
                 d2 = vx * vx + vy * vy + vz * vz
                 if d2 == 0.0:
                     continue
-                d = math.sqrt(d2)
+                d = sqrt(d2)
                 cos_beam = (ax * vx + ay * vy + az * vz) / d
                 if cos_beam <= 0.0:
                     continue
                 cos_accept = -(fx * vx + fy * vy + fz * vz) / d
                 if cos_accept <= 0.0:
                     continue
-                total += (intensity * LUX_PER_CD_AT_ONE_INCH * cos_beam ** m
-                          * cos_accept ** n / (d2 + soft2))
+                total += lux_at_one_inch * cos_beam ** m * cos_accept ** n / (d2 + soft2)
         return total

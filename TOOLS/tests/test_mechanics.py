@@ -123,6 +123,19 @@ def test_pose_mid_move_is_where_the_arm_really_is():
     assert arm.true_steps(t)[0] == pytest.approx(prof.position(0.7 * prof.duration), abs=0.5)
 
 
+def test_pointing_gives_the_poses_tip_and_axis_to_the_last_bit():
+    """The optics ask ``pointing`` at every reading instead of ``pose``: it must
+    give exactly the same numbers, in a move, between moves and after them."""
+    arm = Arm(MechanicsParams(), rng=random.Random(3))
+    first = arm.move(0.5, (700, -300, 250, 120, -80, 0), SAFE)
+    second = arm.move(first.end + 0.3, (-400, 150, -100, 0, 60, 0), speed_from_code(230))
+    times = [0.0, 0.2, first.end, first.end + 0.1, second.end, second.end + 2.0]
+    times += [0.5 + k * (second.end - 0.5) / 97 for k in range(98)]
+    for t in sorted(times):
+        pose = arm.pose(t)
+        assert arm.pointing(t) == (pose.tip, pose.axis), t
+
+
 def test_stop_cuts_the_move_short():
     arm = ideal_arm()
     out = arm.move(0.0, (0, 0, 0, 500, 500, 0), SAFE, stop_at=1.0)

@@ -156,6 +156,21 @@ def test_dead_led_and_led_history():
     assert optics.edges(0.0, 3.0) == [1.0, 2.0]
 
 
+def test_edges_list_switches_lamps_and_deaths_inside_the_interval_in_order():
+    optics = make_optics(Hand())
+    optics.add_room_light(40.0, 4.0)
+    optics.kill_led(2, 3.0)
+    optics.kill_led(2, 5.0)                       # already dead at 3: no new edge
+    for t in (1.0, 2.5, 6.0):
+        optics.set_leds(LED1, t)
+    optics.add_room_light(10.0, 2.0)
+    assert optics.edges(0.0, 10.0) == [1.0, 2.0, 2.5, 3.0, 4.0, 6.0]
+    assert optics.edges(2.0, 4.0) == [2.5, 3.0]   # open at both ends
+    assert optics.edges(2.6, 2.9) == []
+    assert optics.edges(6.0, 9.0) == []           # after every switch: the common case
+    assert optics.edges(3.5, 9.0) == [4.0, 6.0]
+
+
 def test_cluster_geometry_led_one_on_top_led_two_left():
     leds = led_cluster((0.0, 0.0, 0.0), (-1.0, 0.0, 0.0), (0.0, 0.0, 1.0),
                        LedParams(cluster_radius_in=0.2, splay_deg=5.0))
