@@ -339,6 +339,7 @@ DECLARE FUNCTION SwStepNear% (k%)
 DECLARE FUNCTION SwSweepDown% (az!, fromEl!, toEl!, radius!)
 DECLARE FUNCTION SwSweepTo% (az!, el!, radius!, tilt!, sp%, segmentDeg!, stopEarly%)
 DECLARE FUNCTION SwTopInside% ()
+DECLARE FUNCTION SwTopOnEarlyJump% ()
 DECLARE FUNCTION SwTrendHalfWidth% ()
 DECLARE FUNCTION SwTrendPeak% (az!, el!, least!)
 DECLARE FUNCTION SwTrendPassed% ()
@@ -3167,6 +3168,10 @@ FUNCTION SwFirstLight% (row%, found%, az!, el!)
             IF margin! < SWHIGHMARGIN AND SwStartedOnBump% THEN
                 status% = SwSweepDown%(az!, Setting.ElMax + SWHIGHMARGIN, floorEl!, radius!)
                 IF status% = ROBOK THEN SwElevationPeak az!, el!
+            ELSEIF SwTopOnEarlyJump% THEN
+                ' A lamp switched on as the sweep began: once more, in its light.
+                status% = SwSweepDown%(az!, Setting.ElMax + margin!, floorEl!, radius!)
+                IF status% = ROBOK THEN SwElevationPeak az!, el!
             END IF
         END IF
         IF status% <> ROBOK THEN
@@ -3195,6 +3200,30 @@ FUNCTION SwStartedOnBump% ()
     IF Sweep.Dark >= SWLOOKDARK THEN EXIT FUNCTION
     IF Sweep.Top - Sweep.FloorBefore >= Setting.MinSignal / SWELEVSHARE THEN EXIT FUNCTION
     SwStartedOnBump% = SwFirstFall! >= Setting.MinSignal
+END FUNCTION
+
+' True when the peak taken from the current sweep stands on a jump at its
+' start: the light rose by half of the top's height over its first reading
+' within SKSTEPSPAN readings that end by reading 3 * SKSTEPSPAN.  That is a
+' lamp switched on as the sweep began: SkRemoveSteps cannot take out a step
+' so early (it compares the levels 3 * SKSTEPSPAN readings either side of a
+' rise), and the step's top passes for the LEDs' peak.  The LEDs cannot
+' rise so fast there: the arm is still gathering speed, and a sweep from
+' above ELMAX starts at least SWELEVMARGIN above the point, on the far
+' foot of its bump.
+FUNCTION SwTopOnEarlyJump% ()
+    DIM k%, last%, rise!
+    SwTopOnEarlyJump% = 0
+    rise! = Sweep.Top - SwReading(1)
+    IF rise! < Setting.MinSignal / SWELEVSHARE THEN EXIT FUNCTION
+    last% = 3 * SKSTEPSPAN
+    IF last% > Sweep.TopAt THEN last% = Sweep.TopAt
+    FOR k% = SKSTEPSPAN + 1 TO last%
+        IF SwReading(k%) - SwReading(k% - SKSTEPSPAN) >= rise! / 2 THEN
+            SwTopOnEarlyJump% = -1
+            EXIT FUNCTION
+        END IF
+    NEXT k%
 END FUNCTION
 
 ' True when the current sweep's readings span MINSIGNAL (as SwRiseNear!

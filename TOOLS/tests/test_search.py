@@ -426,6 +426,21 @@ def test_a_lamp_switched_on_during_an_elevation_sweep_does_not_end_it(program):
     assert "to row 2" not in run.transcript
 
 
+def test_a_lamp_switched_on_as_the_sweep_from_the_top_begins_gets_the_sweep_again(program):
+    """Bright room, a point at azimuth -53.3, elevation -8.7 (the third
+    bench set's, master seed 11).  The desk lamp comes on 18 readings into
+    first light's elevation sweep from above ELMAX: the light jumps by
+    about 115 counts within 12 readings, then falls slowly as the hand
+    tilts from the ceiling.  A step so early cannot be taken out (that
+    needs 36 readings before it), so its top, at elevation 60, was taken
+    for the LEDs' peak; the climb found nothing there and the search went
+    on to a second row (46.8 s).  Such a sweep is now swept again, in the
+    lamp's light."""
+    run = search_at(program, "bright-flicker", 11, [10.330035373911727, -13.875645549647636, 5.032958301371843])
+    assert run.verdict.success, run.verdict.text()
+    assert "to row 2" not in run.transcript
+
+
 def test_a_rise_near_the_end_of_a_bright_row_is_kept(program):
     """Worn bench, a point at azimuth -74, elevation 5.7: the first row's
     rise there lies within 25 degrees of the row's start, where the
