@@ -330,7 +330,8 @@ DECLARE FUNCTION SwPassedClean% ()
 DECLARE FUNCTION SwPassedUnder% ()
 DECLARE FUNCTION SwRiseNear! (reading!, counts!)
 DECLARE FUNCTION SwSawLight% ()
-DECLARE FUNCTION SwRowPeak% (row%, az!, el!, margin!)
+DECLARE FUNCTION SwRowPeak% (fromStart%, az!, el!, margin!)
+DECLARE FUNCTION SwRowSweep% (toAz!, rowEl!, fell%)
 DECLARE FUNCTION SwSegmentOf% (k%)
 DECLARE FUNCTION SwMove% (az!, el!, radius!, tilt!, sp%, sampling%)
 DECLARE FUNCTION SwStandsOut% (counts!)
@@ -3087,14 +3088,7 @@ FUNCTION SwFirstLight% (row%, found%, az!, el!)
                 fell% = -1
             END IF
         END IF
-        SwBegin
-        Sweep.FallStop = fell%
-        Sweep.BrightRow = Sweep.Dark >= SWLOOKDARK
-        Sweep.FaintRow = Sweep.Dark < SWLOOKDARK
-        status% = SwSweepTo%(toAz!, rowEl!, Setting.ScanRadius, 0, ROBAUTOSPEED, SWROWSEGDEG, -1)
-        Sweep.FallStop = 0
-        Sweep.BrightRow = 0
-        Sweep.FaintRow = 0
+        status% = SwRowSweep%(toAz!, rowEl!, fell%)
         IF status% <> ROBOK THEN
             SwFirstLight% = status%
             EXIT FUNCTION
@@ -3109,8 +3103,20 @@ FUNCTION SwFirstLight% (row%, found%, az!, el!)
         Sweep.FloorBefore = Sweep.Top - passedRise!
         seen% = -1
     ELSE
-        seen% = SwRowPeak%(row%, az!, el!, margin!)
+        seen% = SwRowPeak%(row% = 1, az!, el!, margin!)
     END IF
+    ' A row that stopped at a rise its peak tests then did not keep (or
+    ' that a move passing a rise replaced) has not seen the rest of its
+    ' azimuths: it goes on from where it stopped.
+    DO WHILE NOT seen% AND ABS(Sweep.Az - toAz!) > SWEDGEDEG
+        SwShow "first light: rest of row" + STR$(row%)
+        status% = SwRowSweep%(toAz!, rowEl!, 0)
+        IF status% <> ROBOK THEN
+            SwFirstLight% = status%
+            EXIT FUNCTION
+        END IF
+        seen% = SwRowPeak%(0, az!, el!, margin!)
+    LOOP
     ' The rows reach past the region searched; the point lies inside it.
     az! = SkClamp!(az!, -Setting.AzLimit, Setting.AzLimit)
     IF NOT seen% THEN
@@ -3783,12 +3789,26 @@ FUNCTION SwRiseNear! (reading!, counts!)
     SwRiseNear! = rise!
 END FUNCTION
 
+' A first-light row's azimuth sweep from where the hand is to toAz! at
+' rowEl!, stopping once past a peak; with fell%, also once its light has
+' only fallen by MINSIGNAL from its start (Sweep.FallStop).
+FUNCTION SwRowSweep% (toAz!, rowEl!, fell%)
+    SwBegin
+    Sweep.FallStop = fell%
+    Sweep.BrightRow = Sweep.Dark >= SWLOOKDARK
+    Sweep.FaintRow = Sweep.Dark < SWLOOKDARK
+    SwRowSweep% = SwSweepTo%(toAz!, rowEl!, Setting.ScanRadius, 0, ROBAUTOSPEED, SWROWSEGDEG, -1)
+    Sweep.FallStop = 0
+    Sweep.BrightRow = 0
+    Sweep.FaintRow = 0
+END FUNCTION
+
 ' A row's peak, into az!, el!: its most prominent reading, or in a bright
 ' room the second look's, or in a room that is not bright the light
-' rising to an end of it.  True when the row saw the light at all.
-' margin! is raised to SWHIGHMARGIN when the point lies far above or
-' below the row.
-FUNCTION SwRowPeak% (row%, az!, el!, margin!)
+' rising to an end of it (its start only when fromStart%: see
+' SwEndPeak%).  True when the row saw the light at all.  margin! is
+' raised to SWHIGHMARGIN when the point lies far above or below the row.
+FUNCTION SwRowPeak% (fromStart%, az!, el!, margin!)
     DIM rise!, seen%, drift%, edge%
     ' A point far above or below the row shows only as a faint rise; the
     ' elevation sweep through it (which must then see MINSIGNAL /
@@ -3809,7 +3829,7 @@ FUNCTION SwRowPeak% (row%, az!, el!, margin!)
         ' Not a bright room (that took the branch above).  Light rising to
         ' an end of the row curves up there, and the second look would see
         ' a bump on that curve, so the end is asked first.
-        seen% = SwEndPeak%(az!, el!, Setting.MinSignal / SWFAINTSHARE, row% = 1)
+        seen% = SwEndPeak%(az!, el!, Setting.MinSignal / SWFAINTSHARE, fromStart%)
         IF seen% THEN
             margin! = SWHIGHMARGIN
         ELSE

@@ -441,6 +441,21 @@ def test_a_lamp_switched_on_as_the_sweep_from_the_top_begins_gets_the_sweep_agai
     assert "to row 2" not in run.transcript
 
 
+def test_a_row_that_stops_on_a_rise_it_does_not_keep_sweeps_on_to_its_end(program):
+    """Bright room, a point at azimuth 55, elevation 60 (the high set's,
+    master seed 319).  The first row stopped at azimuth 70 once a rise had
+    fallen back, and its peak tests did not keep that rise (in a bright
+    room a small one is left to the detrended second look); the search
+    then went straight on to the second row, and the row's azimuths 70 to
+    88 were never swept.  The row now goes on from where it stopped.  (The
+    point lies 40 degrees above that row, and the third row finds it.)"""
+    run = search_at(program, "bright-flicker", 319, shell_point(55.0, 60.0))
+    assert run.verdict.success, run.verdict.text()
+    first_row_ends = [math.degrees(math.atan2(y, x)) for x, y, z in move_end_tips(run)
+                      if abs(math.degrees(math.atan2(z - SHOULDER_HEIGHT, math.hypot(x, y))) - 20.0) < 1.5]
+    assert max(first_row_ends) > 85.0
+
+
 def test_a_rise_near_the_end_of_a_bright_row_is_kept(program):
     """Worn bench, a point at azimuth -74, elevation 5.7: the first row's
     rise there lies within 25 degrees of the row's start, where the
