@@ -347,15 +347,12 @@ class Optics:
 
     def lit_at(self, t: float) -> tuple[bool, ...]:
         """Which LEDs the card drives at ``t`` (a dead LED may be driven and stay dark)."""
-        if t >= self._led_times[-1]:
-            return self._led_states[-1]
         return self._led_states[bisect.bisect_right(self._led_times, t) - 1]
 
     def edges(self, t0: float, t1: float) -> list[float]:
         """Instants in (t0, t1) where the light jumps: LED switches, lamps, LED deaths."""
         jumps = self._jumps
-        first_jump = bisect.bisect_right(jumps, t0)
-        extra = jumps[first_jump:bisect.bisect_left(jumps, t1)] if first_jump < len(jumps) else []
+        extra = jumps[bisect.bisect_right(jumps, t0):bisect.bisect_left(jumps, t1)]
         if t0 >= self._led_times[-1]:
             return extra        # nearly every reading: no LED switched since the one before
         times = self._led_times[bisect.bisect_right(self._led_times, t0):

@@ -161,14 +161,10 @@ class Photocell:
             return
         # Integrate piece by piece between the instants where the light jumps,
         # so that a switched LED takes effect at its true time, not a substep later.
-        edges = self._edges(self._t, t)
-        if edges:
-            bounds = [self._t, *edges, t]
-            for begin, end in zip(bounds, bounds[1:]):
-                if end > begin:
-                    self._integrate(begin, end)
-        else:
-            self._integrate(self._t, t)
+        bounds = [self._t, *self._edges(self._t, t), t]
+        for begin, end in zip(bounds, bounds[1:]):
+            if end > begin:
+                self._integrate(begin, end)
         self._t = t
 
     def _integrate(self, begin: float, end: float) -> None:
