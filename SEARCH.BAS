@@ -285,28 +285,30 @@ DECLARE SUB CfgDefaults ()
 ' lights, and the acknowledgment is polled after every block.  Where the
 ' arm was at each block is worked out afterwards from the block's place
 ' in its segment (SkReadingFraction!).  Sweeps that locate the point run
-' towards larger azimuth or smaller elevation, and so does the final
+' towards larger azimuth or smaller elevation (first light's sweep up from
+' the row only brings the climb near it), and so does the final
 ' approach: every joint then moves in its positive direction (Table A-1:
 ' counterclockwise, bending downward), the way the calibration left its
 ' gear slack taken up (MAIN.BAS).  The hand arrives where the sweeps saw
 ' the peak, and the registers agree with the arm about where that is.
 '
-' Phases.  1, first light: an azimuth sweep across the whole range at
-' the small radius SCANRADIUS, where the LEDs are seen from up to about
-' 35 degrees away; then, when that row saw the light clearly, a look up
-' and down with the wrist alone (SwLook%), which tells roughly how far up
-' or down the light is; then an elevation sweep through the brightest
-' azimuth on the first climb shell, where the peak is sharper (it stands
-' out of drifting room light sooner, and serves the climb as its
-' elevation sweep), over the look's range or else over all elevations;
-' each sweep ends early once the light has peaked and fallen.  2, climb:
-' on the first climb shell an azimuth sweep, on the second one an azimuth
-' and an elevation sweep, each lit by a pair of LEDs that uneven LEDs
-' cannot pull off the point (SwFineSweep%); each sweep is centred on the
-' last estimate, and its peak must lie inside it (otherwise the sweep is
-' moved and repeated), and the first shell must see light at all, or
-' first light was fooled and goes on with its next row (lower, then
-' higher).  3, the approach to the point on the reach shell.
+' Phases.  1, first light: an azimuth sweep across the whole range at the
+' small radius SCANRADIUS, where the LEDs are seen from up to about 35
+' degrees away; then, when that row saw the light clearly, a look up and
+' down with the wrist alone (SwLook%), which tells roughly how far up or
+' down the light is; then an elevation sweep through the brightest azimuth
+' on the first climb shell, where the peak is sharper (it stands out of
+' drifting room light sooner, and serves the climb as its elevation
+' sweep), over the look's range, up from the row when the look was
+' brightest at its top, or else over all elevations; each sweep ends early
+' once the light has peaked and fallen.  2, climb: on the first climb shell
+' an azimuth sweep, on the second one an azimuth and an elevation sweep,
+' each lit by a pair of LEDs that uneven LEDs cannot pull off the point
+' (SwFineSweep%); each sweep is centred on the last estimate, and its peak
+' must lie inside it (otherwise the sweep is moved and repeated), and the
+' first shell must see light at all, or first light was fooled and goes on
+' with its next row (lower, then higher).  3, the approach to the point on
+' the reach shell.
 
 DECLARE FUNCTION SwApproach% (az!, el!)
 DECLARE FUNCTION SwBlock% (value!)
@@ -323,7 +325,7 @@ DECLARE FUNCTION SwLedCount% (pattern%)
 DECLARE FUNCTION SwLedLook% (found%, az!, el!)
 DECLARE FUNCTION SwLight% (pattern%)
 DECLARE FUNCTION SwLine% (fromAz!, fromEl!, toAz!, toEl!, radius!, sp%, az!, el!)
-DECLARE FUNCTION SwLook% (peakAz!, el!, highEl!, lowEl!, looked%)
+DECLARE FUNCTION SwLook% (peakAz!, el!, highEl!, lowEl!, looked%, above%)
 DECLARE FUNCTION SwLowest! (first%, last%)
 DECLARE FUNCTION SwMessage$ ()
 DECLARE FUNCTION SwPassedClean% ()
@@ -337,8 +339,10 @@ DECLARE FUNCTION SwMove% (az!, el!, radius!, tilt!, sp%, sampling%)
 DECLARE FUNCTION SwStandsOut% (counts!)
 DECLARE FUNCTION SwStartedOnBump% ()
 DECLARE FUNCTION SwStepNear% (k%)
-DECLARE FUNCTION SwSweepDown% (az!, fromEl!, toEl!, radius!)
+DECLARE FUNCTION SwElevationSweep% (az!, fromEl!, toEl!, radius!)
+DECLARE FUNCTION SwSweepUp% (az!, el!, fromEl!, radius!, found%)
 DECLARE FUNCTION SwSweepTo% (az!, el!, radius!, tilt!, sp%, segmentDeg!, stopEarly%)
+DECLARE FUNCTION SwTopAtStart% ()
 DECLARE FUNCTION SwTopInside% ()
 DECLARE FUNCTION SwTopOnEarlyJump% ()
 DECLARE FUNCTION SwTrendHalfWidth% ()
@@ -758,6 +762,13 @@ CONST SWSEGMENTDEG = 12
 ' that costs least near SQR(5 * L) degrees: 17 for a row of 60.
 CONST SWROWSEGDEG = 18
 CONST SWDROPSHARE = .4
+' An elevation sweep up from the row starts far below the peak, low on the
+' cell's curve, where a count stands for far less light than near the
+' top: 40 % of its rise back took the lit lab 13 degrees past a point at
+' elevation 46, where the LEDs' light had fallen to a fourteenth, and 25 %
+' took 11.  So it stops once the light has fallen back by this share
+' (Sweep.Rising).
+CONST SWRISEDROP = .25
 ' A lamp switched on after a sweep's peak is looked for up to this many
 ' readings (about 0.5 s) before the top that its step made.
 CONST SWSTEPBACK = 72
@@ -900,6 +911,7 @@ TYPE SweepRecord
     FallStop AS INTEGER
     BrightRow AS INTEGER
     FaintRow AS INTEGER
+    Rising AS INTEGER
     StepJump AS SINGLE
     CleanTop AS SINGLE
     CleanFloor AS SINGLE
@@ -2977,16 +2989,18 @@ FUNCTION SwEndPeak% (az!, el!, least!, fromStart%)
 END FUNCTION
 
 ' The share of a sweep's rise (rise!) its light must fall back by to have
-' passed its peak: SWDROPSHARE, but in a row in a bright room
-' (Sweep.BrightRow) never more than MINSIGNAL.  There the aged cell
-' forgets light in 500 ms and the room light drifts meanwhile, so a bump
-' of 160 counts took most of the row to fall back by 40 %, and the hand
-' then came all the way back.  This changes only rises of more than 2.5
-' times MINSIGNAL, and the room light's own humps along a row stand out
-' by 30-44 counts.  In a room that is not bright the look up and down
-' follows the row, and a slow cell must forget the peak first.
+' passed its peak: SWDROPSHARE (SWRISEDROP for a sweep up from the row),
+' but in a row in a bright room (Sweep.BrightRow) never more than
+' MINSIGNAL.  There the aged cell forgets light in 500 ms and the room
+' light drifts meanwhile, so a bump of 160 counts took most of the row to
+' fall back by 40 %, and the hand then came all the way back.  This
+' changes only rises of more than 2.5 times MINSIGNAL, and the room
+' light's own humps along a row stand out by 30-44 counts.  In a room
+' that is not bright the look up and down follows the row, and a slow
+' cell must forget the peak first.
 FUNCTION SwFallShare! (rise!)
-    SwFallShare! = SWDROPSHARE
+    ' Sweep.Rising is -1 (true) during a sweep up from the row, else 0.
+    SwFallShare! = SWDROPSHARE + Sweep.Rising * (SWDROPSHARE - SWRISEDROP)
     IF Sweep.BrightRow AND rise! > 0 THEN
         IF Setting.MinSignal < SWDROPSHARE * rise! THEN SwFallShare! = Setting.MinSignal / rise!
     END IF
@@ -3035,7 +3049,7 @@ END FUNCTION
 ' there.  found% is false when neither saw the light rise by MINSIGNAL.
 FUNCTION SwFirstLight% (row%, found%, az!, el!)
     DIM status%, lowest!, rowEl!, fromAz!, toAz!, radius!, highEl!, lowEl!, looked%, floorEl!
-    DIM seen%, margin!, fell%, passedAz!, passedEl!, passedRise!
+    DIM seen%, margin!, fell%, passedAz!, passedEl!, passedRise!, above%
     found% = 0
     margin! = SWELEVMARGIN
     lowest! = SkLowestElevation!(Setting.Reach, Setting.MinHeight, KINSHOULDERHEIGHT)
@@ -3127,18 +3141,20 @@ FUNCTION SwFirstLight% (row%, found%, az!, el!)
     ' The look tells roughly how far up or down the light is, so that the
     ' elevation sweep can be short.  In bright room light there is no
     ' look, but a clear row says the light is near it; after a faint row
-    ' the sweep covers all.
+    ' the sweep covers all.  A look brightest at its top sends the sweep up
+    ' from the lowest place the look leaves for the point (SwSweepUp%).
+    radius! = Setting.Reach - SWCLIMBDEPTH1
+    floorEl! = SkLowestElevation!(radius!, Setting.MinHeight, KINSHOULDERHEIGHT)
     looked% = 0
     IF Sweep.Top - Sweep.FloorBefore >= Setting.MinSignal AND Sweep.Dark < SWLOOKDARK THEN
-        status% = SwLook%(az!, rowEl!, highEl!, lowEl!, looked%)
+        status% = SwLook%(az!, rowEl!, highEl!, lowEl!, looked%, above%)
+        IF status% = ROBOK AND above% THEN status% = SwSweepUp%(az!, el!, SkClamp!(lowEl!, rowEl! - SWLOOKMARGIN, Setting.ElMax), radius!, above%)
         IF status% <> ROBOK THEN
             SwFirstLight% = status%
             EXIT FUNCTION
         END IF
     END IF
     SwShow "first light: elevation sweep"
-    radius! = Setting.Reach - SWCLIMBDEPTH1
-    floorEl! = SkLowestElevation!(radius!, Setting.MinHeight, KINSHOULDERHEIGHT)
     IF Sweep.Top - Sweep.FloorBefore >= Setting.MinSignal / SWCLEARSHARE AND Sweep.Dark >= SWLOOKDARK THEN
         ' A bright room's clear row: the light lies near the row, and the
         ' short sweep from above it is checked the way a look's is.
@@ -3147,7 +3163,7 @@ FUNCTION SwFirstLight% (row%, found%, az!, el!)
         looked% = highEl! < Setting.ElMax + margin!
     END IF
     IF looked% THEN
-        status% = SwSweepDown%(az!, highEl!, SkClamp!(lowEl!, floorEl!, highEl!), radius!)
+        status% = SwElevationSweep%(az!, highEl!, SkClamp!(lowEl!, floorEl!, highEl!), radius!)
         ' Not yet past the peak: the light lies lower still.
         IF status% = ROBOK AND Sweep.El > floorEl! AND NOT SwPassedClean% THEN
             status% = SwSweepTo%(az!, floorEl!, radius!, 0, ROBAUTOSPEED, SWSEGMENTDEG, -1)
@@ -3166,17 +3182,17 @@ FUNCTION SwFirstLight% (row%, found%, az!, el!)
         ' and the peak taken is a lesser one further down.
         IF SwFellFromStart% AND SwFirstFall! >= Setting.MinSignal THEN looked% = 0
     END IF
-    IF NOT looked% THEN
-        status% = SwSweepDown%(az!, Setting.ElMax + margin!, floorEl!, radius!)
+    IF NOT looked% AND NOT above% THEN
+        status% = SwElevationSweep%(az!, Setting.ElMax + margin!, floorEl!, radius!)
         IF status% = ROBOK THEN
             SwElevationPeak az!, el!
             ' A point near ELMAX: the sweep began on its bump.
             IF margin! < SWHIGHMARGIN AND SwStartedOnBump% THEN
-                status% = SwSweepDown%(az!, Setting.ElMax + SWHIGHMARGIN, floorEl!, radius!)
+                status% = SwElevationSweep%(az!, Setting.ElMax + SWHIGHMARGIN, floorEl!, radius!)
                 IF status% = ROBOK THEN SwElevationPeak az!, el!
             ELSEIF SwTopOnEarlyJump% THEN
                 ' A lamp switched on as the sweep began: once more, in its light.
-                status% = SwSweepDown%(az!, Setting.ElMax + margin!, floorEl!, radius!)
+                status% = SwElevationSweep%(az!, Setting.ElMax + margin!, floorEl!, radius!)
                 IF status% = ROBOK THEN SwElevationPeak az!, el!
             END IF
         END IF
@@ -3255,17 +3271,41 @@ FUNCTION SwFirstFall! ()
     SwFirstFall! = SwReading(1) - SwReading(SegFirst(2))
 END FUNCTION
 
+' First light's elevation sweep after a look that was brightest at its
+' top: up from fromEl! (the lowest the look says the point can lie; the
+' hand is near the row, below it) to SWHIGHMARGIN above ELMAX on the
+' shell radius!, instead of down from there, which would first take the
+' hand all the way up.  Its peak goes into az!, el!.  found% is set false
+' when the sweep did not see the light rise and fall inside it (a top at
+' either end, no clear rise, or light that only fell from the start): the
+' whole sweep down follows.
+FUNCTION SwSweepUp% (az!, el!, fromEl!, radius!, found%)
+    DIM status%
+    SwShow "first light: elevation sweep"
+    Sweep.Rising = -1
+    status% = SwElevationSweep%(az!, fromEl!, Setting.ElMax + SWHIGHMARGIN, radius!)
+    Sweep.Rising = 0
+    SwSweepUp% = status%
+    found% = 0
+    IF status% <> ROBOK THEN EXIT FUNCTION
+    SwElevationPeak az!, el!
+    IF Sweep.TopAt <= SWEDGE OR Sweep.TopAt > Sweep.Count - SWEDGE THEN EXIT FUNCTION
+    IF Sweep.Top - Sweep.FloorBefore < Setting.MinSignal / SWELEVSHARE THEN EXIT FUNCTION
+    IF SwFellFromStart% AND SwFirstFall! >= Setting.MinSignal THEN EXIT FUNCTION
+    found% = -1
+END FUNCTION
+
 ' An elevation sweep of first light on the shell radius!: to (az!,
-' fromEl!) unsampled, then sampled down to toEl!, stopping once past the
-' peak.
-FUNCTION SwSweepDown% (az!, fromEl!, toEl!, radius!)
+' fromEl!) unsampled, then sampled to toEl! (down, or up when toEl! is
+' the higher), stopping once past the peak.
+FUNCTION SwElevationSweep% (az!, fromEl!, toEl!, radius!)
     DIM status%
     status% = SwGoTo%(az!, fromEl!, radius!)
     IF status% = ROBOK THEN
         SwBegin
         status% = SwSweepTo%(az!, toEl!, radius!, 0, ROBAUTOSPEED, SWSEGMENTDEG, -1)
     END IF
-    SwSweepDown% = status%
+    SwElevationSweep% = status%
 END FUNCTION
 
 ' Moves the hand to shell pose (az!, el!, radius!) at the fastest safe
@@ -3337,6 +3377,15 @@ FUNCTION SwStepNear% (k%)
     SwStepNear% = best%
 END FUNCTION
 
+' True when the current sweep was brightest at its start: its top stands
+' less than MINSIGNAL / SWFAINTSHARE (as SwRiseNear! scales it) above
+' every reading before it, and its latest reading lies MINSIGNAL below it.
+FUNCTION SwTopAtStart% ()
+    SwTopAtStart% = 0
+    IF Sweep.Top - SwLowest!(1, Sweep.TopAt - 1) >= SwRiseNear!(Sweep.Top, Setting.MinSignal / SWFAINTSHARE) THEN EXIT FUNCTION
+    IF Sweep.Top - Sweep.Latest >= Setting.MinSignal THEN SwTopAtStart% = -1
+END FUNCTION
+
 ' True when the current sweep's top reading lies more than SWEDGE readings
 ' from either end and stands MINSIGNAL / SWFAINTSHARE (as SwRiseNear!
 ' scales it) above the lowest reading before it and above its last
@@ -3406,7 +3455,7 @@ FUNCTION SwLedLook% (found%, az!, el!)
     SwShow "first light: elevation sweep"
     radius! = Setting.Reach - SWCLIMBDEPTH1
     floorEl! = SkLowestElevation!(radius!, Setting.MinHeight, KINSHOULDERHEIGHT)
-    status% = SwSweepDown%(az!, Setting.ElMax + SWHIGHMARGIN, floorEl!, radius!)
+    status% = SwElevationSweep%(az!, Setting.ElMax + SWHIGHMARGIN, floorEl!, radius!)
     SwLedLook% = status%
     IF status% <> ROBOK THEN EXIT FUNCTION
     SwElevationPeak az!, el!
@@ -3449,7 +3498,12 @@ END FUNCTION
 ' between SWLOOKSHARE of the way from el! to it and the place itself.
 ' Returns that range (with SWLOOKMARGIN) in highEl!, lowEl!; looked% is
 ' false when the brightest look lay at an end or did not stand out.
-FUNCTION SwLook% (peakAz!, el!, highEl!, lowEl!, looked%)
+' above% is true when the look was brightest at its top and its light
+' then fell (SwTopAtStart%), or grew all the way up: the light lies
+' higher than the look sees, at least as high as lowEl! (SWLOOKSHARE of
+' the way to where the top look's line of sight meets the reach shell,
+' less SWLOOKMARGIN).
+FUNCTION SwLook% (peakAz!, el!, highEl!, lowEl!, looked%, above%)
     DIM target AS StepRecord, pose AS PoseRecord
     DIM status%, topTilt!, bottomTilt!, az!, lookEl!, sight!, near!
     looked% = 0
@@ -3460,9 +3514,9 @@ FUNCTION SwLook% (peakAz!, el!, highEl!, lowEl!, looked%)
     IF topTilt! = 0 OR bottomTilt! = 0 THEN EXIT FUNCTION
     SwShow "first light: look up and down"
     ' Looking up first, where the hand is: light that only grows all the
-    ' way up lies higher than the look can see, and the elevation sweep
-    ' from the top is next.  When the row ended far beyond its peak, the
-    ' wrist tilts up on the way back, unread.
+    ' way up lies higher than the look can see, and there is no look down.
+    ' When the row ended far beyond its peak, the wrist tilts up on the way
+    ' back, unread.
     IF az! <> Sweep.Az THEN
         status% = SwMove%(az!, el!, Setting.ScanRadius, topTilt!, ROBAUTOSPEED, 0)
     ELSE
@@ -3470,27 +3524,34 @@ FUNCTION SwLook% (peakAz!, el!, highEl!, lowEl!, looked%)
         status% = SwSweepTo%(az!, el!, Setting.ScanRadius, topTilt!, ROBAUTOSPEED, 0, 0)
         IF status% = ROBOK THEN
             SwPeak az!, lookEl!, 0
-            IF Sweep.TopAt > Sweep.Count - SWEDGE AND Sweep.Top - Sweep.FloorBefore >= Setting.MinSignal / SWFAINTSHARE THEN EXIT FUNCTION
+            above% = Sweep.TopAt > Sweep.Count - SWEDGE AND Sweep.Top - Sweep.FloorBefore >= Setting.MinSignal / SWFAINTSHARE
         END IF
     END IF
-    IF status% = ROBOK THEN
+    IF status% = ROBOK AND NOT above% THEN
         SwBegin
         status% = SwSweepTo%(az!, el!, Setting.ScanRadius, bottomTilt!, ROBAUTOSPEED, SWLOOKSEGDEG, -1)
+        ' Room light also changes with the tilt (the ceiling lamps are
+        ' above): the LEDs must stand out by MINSIGNAL, as in the row.
+        IF status% = ROBOK THEN
+            SwPeak az!, lookEl!, -1
+            IF NOT SwTopInside% THEN above% = SwTopAtStart%
+            IF NOT above% AND (NOT SwTopInside% OR Sweep.Top - Sweep.FloorBefore < Setting.MinSignal) THEN EXIT FUNCTION
+        END IF
     END IF
     IF status% <> ROBOK THEN
         SwLook% = status%
         EXIT FUNCTION
     END IF
-    ' Room light also changes with the tilt (the ceiling lamps are above):
-    ' the LEDs must stand out by MINSIGNAL, as they did in the row.
-    SwPeak az!, lookEl!, -1
-    IF NOT SwTopInside% OR Sweep.Top - Sweep.FloorBefore < Setting.MinSignal THEN EXIT FUNCTION
     status% = SwTargetFor%(az!, el!, Setting.ScanRadius, target)
     IF status% = ROBOK THEN status% = SwTilted%(Sweep.PeakTilt, target)
     IF status% <> ROBOK THEN EXIT FUNCTION
     KinForward target, KINROLLARM, pose
     sight! = SkSightElevation!(SQR(pose.X * pose.X + pose.Y * pose.Y), pose.Z - KINSHOULDERHEIGHT, pose.Pitch, Setting.Reach)
     near! = el! + SWLOOKSHARE * (sight! - el!)
+    IF above% THEN
+        lowEl! = near! - SWLOOKMARGIN
+        EXIT FUNCTION
+    END IF
     IF sight! > near! THEN
         highEl! = sight! + SWLOOKMARGIN
         lowEl! = near! - SWLOOKMARGIN

@@ -191,6 +191,18 @@ def test_first_light_looks_down_with_the_wrist_in_the_lit_lab(program):
     assert _largest_downward_tilt(run) > 30.0
 
 
+def test_light_above_the_look_gets_an_elevation_sweep_up_from_the_row(program):
+    """Lit lab, a point 10 degrees above the first row (azimuth 30,
+    elevation 30).  The look is brightest at its top, so the point lies
+    higher than the look sees.  The elevation sweep used to start above
+    ELMAX (65 degrees) and come down; it now goes up from just below the
+    row and stops once past the peak, so the hand never rises that far."""
+    run = search_at(program, "nominal", 1, shell_point(30.0, 30.0))
+    assert run.verdict.success, run.verdict.text()
+    assert "look up and down" in run.transcript
+    assert highest_elevation(run) < 55.0
+
+
 def test_no_look_in_a_bright_room(program):
     """In 40 lux of room light tilting the cell changes the room light more
     than the LEDs' light, so the search keeps the hand along the radius."""
