@@ -1,8 +1,9 @@
 """The points far above and below the first row: SEARCH.BAS on the emulated
 bench at the design log's "high" and "low" sets (section 10), which the
-bench sets seldom sample.  Each set is 21 points: azimuth -70, -45, -20,
-5, 30, 55 and 75 at elevation 50, 55 and 60 (high) or -20, -14 and -8
-(low), the n-th point with master seed 300 + n (high) or 400 + n (low).
+bench sets seldom sample, and its "mid" set (section 16).  Each set is
+azimuth -70, -45, -20, 5, 30, 55 and 75 at elevation 50, 55 and 60
+(high), -20, -14 and -8 (low) or 24, 30, 36 and 42 (mid), the n-th point
+with master seed 300 + n (high), 400 + n (low) or 500 + n (mid).
 
 Run:  PYTHONPATH=TOOLS python3 -m research.bands --profiles bright-flicker,worn \\
           --sets high,low [--json OUT.json]
@@ -26,7 +27,7 @@ from labbench.scenario import ScenarioError, load_profile
 from labrun.benchrun import MAX_VIRTUAL_S, operator_search, shell_point
 
 AZIMUTHS = (-70, -45, -20, 5, 30, 55, 75)
-SETS = {"high": ((50, 55, 60), 300), "low": ((-20, -14, -8), 400)}
+SETS = {"high": ((50, 55, 60), 300), "low": ((-20, -14, -8), 400), "mid": ((24, 30, 36, 42), 500)}
 
 
 def points(which: str) -> list[tuple[int, float, float]]:
@@ -77,7 +78,7 @@ def main(argv: list[str] | None = None) -> int:
     sets = [s for s in a.sets.split(",") if s]
     unknown = [s for s in sets if s not in SETS]
     if unknown:
-        parser.error(f"unknown set {unknown[0]!r}: the sets are high and low")
+        parser.error(f"unknown set {unknown[0]!r}: the sets are {', '.join(SETS)}")
     try:
         for profile in profiles:
             load_profile(profile)

@@ -1,4 +1,4 @@
-"""research.bands: the design log's high and low point sets."""
+"""research.bands: the design log's high, low and mid point sets."""
 
 from research.bands import main, points, rows_used
 
@@ -9,6 +9,19 @@ def test_each_set_is_21_points_with_the_design_logs_seeds():
     assert high[0] == (300, -70, 50) and high[-1] == (320, 75, 60)
     assert low[0] == (400, -70, -20) and low[7] == (407, -70, -14)
     assert {el for _, _, el in high} == {50, 55, 60}
+
+
+def test_the_mid_set_is_28_points_from_seed_500():
+    mid = points("mid")
+    assert len(mid) == 28
+    assert mid[0] == (500, -70, 24) and mid[7] == (507, -70, 30) and mid[-1] == (527, 75, 42)
+
+
+def test_an_unknown_set_names_the_sets(capsys):
+    import pytest
+    with pytest.raises(SystemExit):
+        main(["--sets", "middle"])
+    assert "high, low, mid" in capsys.readouterr().err
 
 
 def test_rows_used_is_the_last_row_the_search_went_to():
