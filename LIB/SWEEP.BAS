@@ -877,12 +877,12 @@ FUNCTION SwStepNear% (k%)
     SwStepNear% = best%
 END FUNCTION
 
-' True when the current sweep was brightest at its start: its top stands
-' less than MINSIGNAL / SWFAINTSHARE (as SwRiseNear! scales it) above
-' every reading before it, and its latest reading lies MINSIGNAL below it.
+' True when the current sweep was brightest at its start, give or take
+' MINSIGNAL: its top stands less than MINSIGNAL above every reading
+' before it, and its latest reading lies MINSIGNAL below it.
 FUNCTION SwTopAtStart% ()
     SwTopAtStart% = 0
-    IF Sweep.Top - SwLowest!(1, Sweep.TopAt - 1) >= SwRiseNear!(Sweep.Top, Setting.MinSignal / SWFAINTSHARE) THEN EXIT FUNCTION
+    IF Sweep.Top - SwLowest!(1, Sweep.TopAt - 1) >= Setting.MinSignal THEN EXIT FUNCTION
     IF Sweep.Top - Sweep.Latest >= Setting.MinSignal THEN SwTopAtStart% = -1
 END FUNCTION
 
@@ -1031,10 +1031,13 @@ FUNCTION SwLook% (peakAz!, el!, highEl!, lowEl!, looked%, above%)
         SwBegin
         status% = SwSweepTo%(az!, el!, Setting.ScanRadius, bottomTilt!, ROBAUTOSPEED, SWLOOKSEGDEG, -1)
         ' Room light also changes with the tilt (the ceiling lamps are
-        ' above): the LEDs must stand out by MINSIGNAL, as in the row.
+        ' above): the LEDs must stand out by MINSIGNAL, as in the row.  A
+        ' look taken to the side of the point may see its light only grow
+        ' by less than that towards the top, and fall far below it: the
+        ' light is higher still.
         IF status% = ROBOK THEN
             SwPeak az!, lookEl!, -1
-            IF NOT SwTopInside% THEN above% = SwTopAtStart%
+            above% = SwTopAtStart%
             IF NOT above% AND (NOT SwTopInside% OR Sweep.Top - Sweep.FloorBefore < Setting.MinSignal) THEN EXIT FUNCTION
         END IF
     END IF
