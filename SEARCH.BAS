@@ -3277,8 +3277,9 @@ END FUNCTION
 ' shell radius!, instead of down from there, which would first take the
 ' hand all the way up.  Its peak goes into az!, el!.  found% is set false
 ' when the sweep did not see the light rise and fall inside it (a top at
-' either end, no clear rise, or light that only fell from the start): the
-' whole sweep down follows.
+' either end, no clear rise, or light that only fell from the start: the
+' short sweep's tests in SwFirstLight%, and the end, where a sweep up may
+' stop on the bump): the whole sweep down follows.
 FUNCTION SwSweepUp% (az!, el!, fromEl!, radius!, found%)
     DIM status%
     SwShow "first light: elevation sweep"

@@ -1,5 +1,7 @@
 """research.bands: the design log's high, low and mid point sets."""
 
+import pytest
+
 from research.bands import main, points, rows_used
 
 
@@ -18,7 +20,6 @@ def test_the_mid_set_is_28_points_from_seed_500():
 
 
 def test_an_unknown_set_names_the_sets(capsys):
-    import pytest
     with pytest.raises(SystemExit):
         main(["--sets", "middle"])
     assert "high, low, mid" in capsys.readouterr().err
