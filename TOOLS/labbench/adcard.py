@@ -156,7 +156,9 @@ class AdCard:
 
     # -- the PortDevice protocol ---------------------------------------------
     def inp(self, port: int, now: float) -> int:
-        self._finish_conversion(now)
+        if self._pending is not None and now >= self._ready_at:    # _finish_conversion
+            self._result = self._pending
+            self._pending = None
         if port == STATUS:
             not_busy = 0 if self._pending is not None else 0x80
             return not_busy | (self.gain_bits << 3) | self.channel
@@ -207,15 +209,20 @@ class AdCard:
 
     def _start_conversion(self, now: float) -> None:
         p = self.params
-        channel, gain = self.channel, self.gain
+        channel, gain = self.channel, GAINS[self.gain_bits]
         if channel == 0:
             volts = self._channel_voltage(0, now)
         else:
             volts = p.floating_input_v + p.floating_noise_v * self._rng.gauss(0.0, 1.0)
         counts = ZERO_CODE + volts * gain * COUNTS_PER_VOLT
-        if p.noise_lsb > 0.0:
-            counts += p.noise_lsb * self._rng.gauss(0.0, 1.0)
-        code = min(MAX_CODE, max(0, math.floor(counts + 0.5)))
+        noise_lsb = p.noise_lsb
+        if noise_lsb > 0.0:
+            counts += noise_lsb * self._rng.gauss(0.0, 1.0)
+        code = math.floor(counts + 0.5)
+        if code > MAX_CODE:
+            code = MAX_CODE
+        elif code < 0:
+            code = 0
         self._pending = code
         self._ready_at = now + p.conversion_time_s
         self.conversions += 1

@@ -154,10 +154,33 @@ def pointing(angles: Sequence[float], geometry: ArmGeometry = DEFAULT_GEOMETRY
              ) -> tuple[Vec3, Vec3]:
     """``forward``'s tip and axis alone, the same numbers to the last bit: what
     the optics ask of the arm at every converter reading."""
-    pitch = pitch_roll(angles)[0]
-    c1, s1 = math.cos(angles[0]), math.sin(angles[0])
+    return _tip_and_axis(angles[0], angles[1], angles[2], angles[3], angles[4], geometry)
+
+
+def pointing_between(a: Sequence[float], b: Sequence[float], f: float,
+                     geometry: ArmGeometry = DEFAULT_GEOMETRY) -> tuple[Vec3, Vec3]:
+    """``pointing`` for the registers ``a + f * (b - a)`` (a move's state at
+    fraction ``f`` of a segment), converted to angles in the same pass: the
+    same numbers as ``pointing(registers_to_angles(...))``, without the lists."""
+    s, p0 = geometry.steps_per_radian, geometry.home_offsets
+    return _tip_and_axis((a[0] + f * (b[0] - a[0]) + p0[0]) / s[0],
+                         (a[1] + f * (b[1] - a[1]) + p0[1]) / s[1],
+                         (a[2] + f * (b[2] - a[2]) + p0[2]) / s[2],
+                         (a[3] + f * (b[3] - a[3]) + p0[3]) / s[3],
+                         (a[4] + f * (b[4] - a[4]) + p0[4]) / s[4], geometry)
+
+
+def _tip_and_axis(base: float, shoulder: float, elbow: float, right: float, left: float,
+                  geometry: ArmGeometry) -> tuple[Vec3, Vec3]:
+    """``pointing``'s arithmetic: ``pitch_roll`` and ``_arm_plane`` written out
+    operation for operation (the optics call this at every reading)."""
+    pitch = 0.5 * (left + right)
+    c1, s1 = math.cos(base), math.sin(base)
     cp, sp = math.cos(pitch), math.sin(pitch)
-    r_tip, z_tip = _arm_plane(angles, cp, sp, geometry)[4:]
+    r_elbow = geometry.upper_arm * math.cos(shoulder)
+    z_elbow = geometry.shoulder_height + geometry.upper_arm * math.sin(shoulder)
+    r_tip = r_elbow + geometry.forearm * math.cos(elbow) + geometry.hand_length * cp
+    z_tip = z_elbow + geometry.forearm * math.sin(elbow) + geometry.hand_length * sp
     return (r_tip * c1, r_tip * s1, z_tip), (cp * c1, cp * s1, sp)
 
 

@@ -457,12 +457,9 @@ class Arm:
         times = self._times
         i = bisect.bisect_right(times, t)
         if 0 < i < len(times) and times[i] > times[i - 1]:
-            t0, a, b = times[i - 1], self._states[i - 1], self._states[i]
-            f = (t - t0) / (times[i] - t0)
-            g = self.geometry
-            s, p0 = g.steps_per_radian, g.home_offsets
-            angles = [(a[k] + f * (b[k] - a[k]) + p0[k]) / s[k] for k in range(5)]
-            return kinematics.pointing(angles, g)
+            t0 = times[i - 1]
+            return kinematics.pointing_between(self._states[i - 1], self._states[i],
+                                               (t - t0) / (times[i] - t0), self.geometry)
         state = self._state_at(t)
         if state is not self._pointed_state:
             angles = kinematics.registers_to_angles(state, self.geometry)

@@ -161,24 +161,33 @@ class Photocell:
             return
         # Integrate piece by piece between the instants where the light jumps,
         # so that a switched LED takes effect at its true time, not a substep later.
-        bounds = [self._t, *self._edges(self._t, t), t]
-        for begin, end in zip(bounds, bounds[1:]):
-            if end > begin:
-                self._integrate(begin, end)
+        edges = self._edges(self._t, t)
+        if not edges:
+            self._integrate(self._t, t)     # nearly every reading: no jump since the last
+        else:
+            bounds = [self._t, *edges, t]
+            for begin, end in zip(bounds, bounds[1:]):
+                if end > begin:
+                    self._integrate(begin, end)
         self._t = t
 
     def _integrate(self, begin: float, end: float) -> None:
         p = self.params
         gap = end - begin
-        steps = max(1, math.ceil(gap / p.max_substep_s - 1e-9))
+        steps = math.ceil(gap / p.max_substep_s - 1e-9)
+        if steps < 1:
+            steps = 1
         dt = gap / steps
         rise_keep = math.exp(-dt / p.rise_tau_s)
         decay_keep = math.exp(-dt / p.decay_tau_s)
         fast_keep = math.exp(-dt / p.fast_tau_s)
         fast, slow = self._g_fast, self._g_slow
+        illuminance, dark_g, lit_g, gamma = (self._illuminance, self._dark_g,
+                                             self._lit_g_per_lux_power, p.gamma)
         t_mid = begin + 0.5 * dt
         for _ in range(steps):
-            target = self.steady_conductance(self._illuminance(t_mid))
+            lux = illuminance(t_mid)    # steady_conductance(lux), written out
+            target = dark_g + lit_g * lux ** gamma if lux > 0.0 else dark_g
             fast = target + (fast - target) * fast_keep
             slow = target + (slow - target) * (rise_keep if target > slow else decay_keep)
             t_mid += dt
@@ -193,7 +202,10 @@ class Photocell:
 
     def voltage(self, t: float) -> float:
         """One noisy reading of the divider's output at ``t``, volts."""
-        g = self.conductance(t)
-        if self.params.noise_fraction > 0.0:
-            g *= max(0.0, 1.0 + self.params.noise_fraction * self._rng.gauss(0.0, 1.0))
-        return self.divider_voltage(g)
+        p = self.params
+        self._advance(t)        # conductance(t) and divider_voltage(g), written out
+        g = p.fast_fraction * self._g_fast + (1.0 - p.fast_fraction) * self._g_slow
+        if p.noise_fraction > 0.0:
+            g *= max(0.0, 1.0 + p.noise_fraction * self._rng.gauss(0.0, 1.0))
+        x = p.load_ohm * g
+        return p.supply_v * x / (1.0 + x)

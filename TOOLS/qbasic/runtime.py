@@ -594,9 +594,10 @@ class Machine:
                 port += 65536
             else:
                 raise BasicError(ILLEGAL_FUNCTION_CALL)
+        clock = self.clock
         self.sync()
-        self.clock.advance(self.host.cost.port_io)
-        return self.host.ports.inp(port, self.clock.now)
+        clock.advance(self.host.cost.port_io)
+        return self.host.ports.inp(port, clock.now)
 
     def out(self, port: int, value: int) -> None:
         if not 0 <= port <= 65535:

@@ -145,3 +145,15 @@ def test_unequal_links_still_solve():
     assert frame.tip == pytest.approx((11.0, -2.0, 7.0), abs=1e-9)
     with pytest.raises(ReachError, match="shoulder and elbow"):
         k.backward(4.5, 0.0, 20.0, -90 * DEG, 0.0, geometry=g)
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.lists(st.floats(-900.0, 900.0), min_size=5, max_size=5),
+       st.lists(st.floats(-900.0, 900.0), min_size=5, max_size=5),
+       st.floats(0.0, 1.0))
+def test_pointing_between_is_pointing_of_the_interpolated_registers(a, b, f):
+    """The optics' fast path within a move must give ``forward``'s tip and
+    axis for the registers ``a + f (b - a)``, to the last bit."""
+    registers = [x + f * (y - x) for x, y in zip(a, b)]
+    frame = k.forward(k.registers_to_angles(registers))
+    assert k.pointing_between(a, b, f) == (frame.tip, frame.axis)
