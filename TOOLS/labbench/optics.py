@@ -404,8 +404,10 @@ class Optics:
         fx, fy, fz = facing
         # A mirror image counts only while the cell is in front of its mirror
         # (Mirror.in_front, written out: this runs at every reading).
-        hidden = [mirror for mirror, px, py, pz, nx, ny, nz in self._mirror_planes
-                  if not (wx - px) * nx + (wy - py) * ny + (wz - pz) * nz > 0.0]
+        hidden = None
+        for mirror, px, py, pz, nx, ny, nz in self._mirror_planes:
+            if not (wx - px) * nx + (wy - py) * ny + (wz - pz) * nz > 0.0:
+                hidden = [mirror] if hidden is None else [*hidden, mirror]
         m, n, soft2, sqrt, dead_since = self._m, self._n, self._soft2, math.sqrt, self._dead_since
         for i in range(LED_COUNT):
             if not lit[i] or t >= dead_since[i]:
