@@ -198,7 +198,8 @@ class Bench:
             raise ScenarioError(f"{s.name}: {error or type(error).__name__}") from None
         self.optics = Optics(s.section("leds"), s.section("room"), s.section("receiver"),
                              self.target.fixed, target_params.hand_carries, self.robot.pose,
-                             random.Random(seeds["optics"]), pointing_at=self.robot.arm.pointing)
+                             random.Random(seeds["optics"]), pointing_at=self.robot.arm.pointing,
+                             hand_frame_at=self.robot.arm.hand_frame)
         for event in s.events_of("room_light"):
             self.optics.add_room_light(event.args["lux"], event.t)
         for event in s.events_of("dead_led"):

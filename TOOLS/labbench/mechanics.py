@@ -398,6 +398,8 @@ class Arm:
         self.busy_until = 0.0
         self._pointed_state: Optional[tuple[float, ...]] = None    # pointing()'s last answer
         self._pointed: tuple[Vec3, Vec3] = ((0.0, 0.0, 0.0), (0.0, 0.0, 0.0))
+        self._framed_state: Optional[tuple[float, ...]] = None     # hand_frame()'s last answer
+        self._framed: tuple[Vec3, Vec3, Vec3] = ((0.0, 0.0, 0.0),) * 3
 
     # -- the hand --------------------------------------------------------------
     def _free_opening(self, q: Sequence[float]) -> float:
@@ -466,6 +468,22 @@ class Arm:
             self._pointed_state = state
             self._pointed = kinematics.pointing(angles, self.geometry)
         return self._pointed
+
+    def hand_frame(self, t: float) -> tuple[Vec3, Vec3, Vec3]:
+        """(fingertip, hand axis, hand up) at ``t``: ``pose(t)``'s numbers,
+        cheaper, for the optics when the LEDs ride on the hand."""
+        times = self._times
+        i = bisect.bisect_right(times, t)
+        if 0 < i < len(times) and times[i] > times[i - 1]:
+            t0 = times[i - 1]
+            return kinematics.hand_between(self._states[i - 1], self._states[i],
+                                           (t - t0) / (times[i] - t0), self.geometry)
+        state = self._state_at(t)
+        if state is not self._framed_state:
+            pose = self.pose(t)
+            self._framed_state = state
+            self._framed = (pose.tip, pose.axis, pose.up)
+        return self._framed
 
     # -- motion ----------------------------------------------------------------
     def move(self, t0: float, steps: Sequence[int], rate: float, *,

@@ -248,7 +248,9 @@ class Optics:
 
     ``pose_at(t)`` gives the arm's true pose, and ``pointing_at(t)``, if
     given, its fingertip and axis alone, more cheaply (the cell on the hand
-    needs no more, at every reading); ``fixed`` is the transducer at the
+    needs no more, at every reading); ``hand_frame_at(t)``, if given, the
+    fingertip, axis and up the same way (what the LEDs on the hand need);
+    ``fixed`` is the transducer at the
     unknown point.  The A/D card reports LED changes with ``set_leds``.
     Scripted events add lamps (``add_room_light``) or kill LEDs
     (``kill_led``).
@@ -257,7 +259,9 @@ class Optics:
     def __init__(self, leds: LedParams, room: RoomParams, receiver: ReceiverParams,
                  fixed: FixedTransducer, hand_carries: str,
                  pose_at: Callable[[float], HandPose], rng: random.Random,
-                 pointing_at: Optional[Callable[[float], tuple[Vec3, Vec3]]] = None) -> None:
+                 pointing_at: Optional[Callable[[float], tuple[Vec3, Vec3]]] = None,
+                 hand_frame_at: Optional[Callable[[float], tuple[Vec3, Vec3, Vec3]]] = None
+                 ) -> None:
         if hand_carries not in ("cell", "leds"):
             raise ValueError("hand_carries must be 'cell' or 'leds'")
         self.leds = leds
@@ -267,6 +271,7 @@ class Optics:
         self.hand_carries = hand_carries
         self._pose_at = pose_at
         self._pointing_at = pointing_at or self._pointing_from_pose
+        self._hand_frame_at = hand_frame_at or self._hand_frame_from_pose
         self._m = cos_power_for_half_angle(leds.half_angle_deg)
         self._n = receiver.acceptance_n
         self._soft2 = leds.size_in ** 2 + receiver.aperture_in ** 2
@@ -359,6 +364,50 @@ class Optics:
                                 bisect.bisect_left(self._led_times, t1)]
         return sorted(times + extra) if extra else times
 
+    def _moving_sources(self, centre: Vec3, axis: Vec3, up_hint: Vec3) -> list[list[tuple]]:
+        """``_sources(led_cluster(centre, axis, up_hint, self.leds))``, the same
+        numbers operation for operation, written out: with the LEDs on the
+        hand the cluster moves, and this runs at every reading."""
+        cx, cy, cz = centre
+        ax, ay, az = axis
+        hx, hy, hz = up_hint
+        # perpendicular_frame(axis, up_hint)
+        along = hx * ax + hy * ay + hz * az
+        rx, ry, rz = hx - ax * along, hy - ay * along, hz - az * along
+        n = math.sqrt(rx * rx + ry * ry + rz * rz)
+        if n < 1e-9:
+            return self._sources(led_cluster(centre, axis, up_hint, self.leds))
+        k = 1.0 / n
+        ux, uy, uz = rx * k, ry * k, rz * k
+        lx, ly, lz = ay * uz - az * uy, az * ux - ax * uz, ax * uy - ay * ux
+        # led_cluster's four LEDs: offset towards each side, tilted towards it
+        splay = math.radians(self.leds.splay_deg)
+        cs, sn = math.cos(splay), math.sin(splay)
+        radius = self.leds.cluster_radius_in
+        mirrors = self._mirror_planes
+        per_led = []
+        for (sx, sy, sz), intensity in zip(((ux, uy, uz), (lx, ly, lz),
+                                            (ux * -1.0, uy * -1.0, uz * -1.0),
+                                            (lx * -1.0, ly * -1.0, lz * -1.0)),
+                                           self.led_intensity):
+            px, py, pz = cx + sx * radius, cy + sy * radius, cz + sz * radius
+            vx, vy, vz = ax * cs + sx * sn, ay * cs + sy * sn, az * cs + sz * sn
+            k = 1.0 / math.sqrt(vx * vx + vy * vy + vz * vz)
+            bx, by, bz = vx * k, vy * k, vz * k
+            sources = [(px, py, pz, bx, by, bz, intensity * LUX_PER_CD_AT_ONE_INCH, None)]
+            for mirror, mx, my, mz, nx, ny, nz in mirrors:
+                # Mirror.in_front, image and image_direction
+                depth = (px - mx) * nx + (py - my) * ny + (pz - mz) * nz
+                if depth > 0.0:
+                    twice = 2.0 * depth
+                    beam = 2.0 * (bx * nx + by * ny + bz * nz)
+                    sources.append((px - nx * twice, py - ny * twice, pz - nz * twice,
+                                    bx - nx * beam, by - ny * beam, bz - nz * beam,
+                                    intensity * mirror.reflectance * LUX_PER_CD_AT_ONE_INCH,
+                                    mirror))
+            per_led.append(sources)
+        return per_led
+
     @property
     def led_history(self) -> list[tuple[float, tuple[bool, ...]]]:
         return list(zip(self._led_times, self._led_states))
@@ -381,6 +430,10 @@ class Optics:
         pose = self._pose_at(t)
         return pose.tip, pose.axis
 
+    def _hand_frame_from_pose(self, t: float) -> tuple[Vec3, Vec3, Vec3]:
+        pose = self._pose_at(t)
+        return pose.tip, pose.axis, pose.up
+
     def receiver_at(self, t: float) -> tuple[Vec3, Vec3]:
         """(position, unit axis) of the photocell at ``t``."""
         if self.hand_carries == "cell":
@@ -393,9 +446,8 @@ class Optics:
             where, facing = self._pointing_at(t)
             per_led = self._fixed_sources
         else:
-            pose = self._pose_at(t)
             where, facing = self.fixed.point, self.fixed.axis
-            per_led = self._sources(led_cluster(pose.tip, pose.axis, pose.up, self.leds))
+            per_led = self._moving_sources(*self._hand_frame_at(t))
         total = self.ambient(t, facing)
         lit = self.lit_at(t)
         if not any(lit):

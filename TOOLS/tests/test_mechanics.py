@@ -123,8 +123,9 @@ def test_pose_mid_move_is_where_the_arm_really_is():
     assert arm.true_steps(t)[0] == pytest.approx(prof.position(0.7 * prof.duration), abs=0.5)
 
 
-def test_pointing_gives_the_poses_tip_and_axis_to_the_last_bit():
-    """The optics ask ``pointing`` at every reading instead of ``pose``: it must
+def test_pointing_and_hand_frame_give_the_poses_numbers_to_the_last_bit():
+    """The optics ask ``pointing`` (the cell on the hand) or ``hand_frame``
+    (the LEDs on the hand) at every reading instead of ``pose``: they must
     give exactly the same numbers, in a move, between moves and after them."""
     arm = Arm(MechanicsParams(), rng=random.Random(3))
     first = arm.move(0.5, (700, -300, 250, 120, -80, 0), SAFE)
@@ -134,6 +135,7 @@ def test_pointing_gives_the_poses_tip_and_axis_to_the_last_bit():
     for t in sorted(times):
         pose = arm.pose(t)
         assert arm.pointing(t) == (pose.tip, pose.axis), t
+        assert arm.hand_frame(t) == (pose.tip, pose.axis, pose.up), t
 
 
 def test_stop_cuts_the_move_short():

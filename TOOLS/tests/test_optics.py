@@ -212,3 +212,20 @@ def test_room_flicker_visible_with_leds_off():
     flicker = ambient_readings(0.3)
     assert max(steady) - min(steady) <= 2
     assert max(flicker) - min(flicker) >= 8
+
+
+def test_the_moving_clusters_sources_are_the_clusters_and_its_images_to_the_last_bit():
+    """With the LEDs on the hand the optics build the cluster and its mirror
+    images at every reading, written out for speed: the numbers must be
+    those of led_cluster and the mirrors' own image methods."""
+    rng = random.Random(5)
+    room = RoomParams(table_reflectance=0.05, side_wall_reflectance=0.3, side_wall_offset_in=2.0)
+    optics = make_optics(Hand(), leds=LedParams(), room=room, hand_carries="leds", seed=3)
+    assert len(optics.mirrors) == 2
+    for _ in range(300):
+        centre = (rng.uniform(-20, 20), rng.uniform(-20, 20), rng.uniform(-2, 25))
+        axis = unit((rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)))
+        up_hint = unit((rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)))
+        for hint in (up_hint, axis):        # a hint along the axis takes the fallback
+            expected = optics._sources(led_cluster(centre, axis, hint, optics.leds))
+            assert optics._moving_sources(centre, axis, hint) == expected
