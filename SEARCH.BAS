@@ -339,6 +339,7 @@ DECLARE FUNCTION SwMove% (az!, el!, radius!, tilt!, sp%, sampling%)
 DECLARE FUNCTION SwStandsOut% (counts!)
 DECLARE FUNCTION SwStartedOnBump% ()
 DECLARE FUNCTION SwStepNear% (k%)
+DECLARE FUNCTION SwSyncRead% (sensed!)
 DECLARE FUNCTION SwElevationSweep% (az!, fromEl!, toEl!, radius!)
 DECLARE FUNCTION SwSweepUp% (az!, el!, fromEl!, radius!, found%)
 DECLARE FUNCTION SwSweepTo% (az!, el!, radius!, tilt!, sp%, segmentDeg!, stopEarly%)
@@ -353,6 +354,7 @@ DECLARE FUNCTION SwTilted% (tilt!, target AS ANY)
 DECLARE FUNCTION SwTiltLimit! (az!, el!, tilt!)
 DECLARE SUB SwBegin ()
 DECLARE SUB SwCleanPeak (az!, el!)
+DECLARE SUB SwDoubt (rise!, az!, el!)
 DECLARE SUB SwElevationPeak (az!, el!)
 DECLARE SUB SwInit (searchStart!, blockReads%, blockSec!, dark!)
 DECLARE SUB SwLocate (az!, el!)
@@ -920,6 +922,10 @@ TYPE SweepRecord
     TrendBest AS SINGLE
     StepSeen AS INTEGER
     StepScanned AS INTEGER
+    Doubted AS INTEGER
+    DoubtRise AS SINGLE
+    DoubtAz AS SINGLE
+    DoubtEl AS SINGLE
 END TYPE
 
 DIM SHARED Sweep AS SweepRecord
@@ -3328,6 +3334,7 @@ SUB SwInit (searchStart!, blockReads%, blockSec!, dark!)
     Sweep.TotalSec = 0
     Sweep.Dark = dark!
     Sweep.Best = 0
+    Sweep.Doubted = 0
     SwMessageText = ""
     SwBegin
 END SUB
@@ -3431,24 +3438,27 @@ END FUNCTION
 ' of the region, far along the row and far above it, adds only a faint
 ' bump that rides on the room light's own rise towards the row's end
 ' (drift, and the ceiling lamps), and in a bright room no row takes that
-' for light.  A synchronous read (AdcReadSync%: the LEDs on, then off)
-' takes the room light out and leaves the LEDs' own light.  If that
-' reaches MINSIGNAL / SWFAINTSHARE, an elevation sweep from the top
-' there follows, as after a row; found% is true when it saw the light
-' rise.  The LEDs' light being known for theirs, the climb then asks its
-' first shell for half of MINSIGNAL (SWELEVSHARE), as first light's
-' elevation sweep does.
+' for light.  A synchronous read (SwSyncRead%) takes the room light out
+' and leaves the LEDs' own light.  If that falls short of MINSIGNAL /
+' SWFAINTSHARE and a row of this search in a bright room rose at a place
+' its drift test did not keep (SwDoubt), the hand goes to the highest
+' such rise and asks again: a point's bump and the room light's humps
+' look alike along a row, but only the point's goes out with the LEDs.
+' Once the read reaches the bar, an elevation sweep from the top there
+' follows, as after a row; found% is true when it saw the light rise.
+' The LEDs' light being known for theirs, the climb then asks its first
+' shell for half of MINSIGNAL (SWELEVSHARE), as first light's elevation
+' sweep does.
 FUNCTION SwLedLook% (found%, az!, el!)
     DIM status%, sensed!, radius!, floorEl!
     found% = 0
     SwShow "first light: LEDs on and off"
-    status% = AdcReadSync%(Setting.Leds, SWLEDBLOCKS * Sweep.BlockReads, sensed!)
-    ' A clipped reading still tells the LEDs' light apart.
-    IF status% = ADCOK OR status% = ADCOVERLOAD THEN
-        status% = SwLight%(Setting.Leds)
-    ELSE
-        SwMessageText = AdcMessage$
-        status% = SWSENSORFAIL
+    status% = SwSyncRead%(sensed!)
+    IF status% = ROBOK AND sensed! < Setting.MinSignal / SWFAINTSHARE AND Sweep.Doubted THEN
+        Sweep.Doubted = 0
+        SwShow "first light: LEDs at row's rise"
+        status% = SwGoTo%(Sweep.DoubtAz, Sweep.DoubtEl, Setting.ScanRadius)
+        IF status% = ROBOK THEN status% = SwSyncRead%(sensed!)
     END IF
     SwLedLook% = status%
     IF status% <> ROBOK OR sensed! < Setting.MinSignal / SWFAINTSHARE THEN EXIT FUNCTION
@@ -3462,6 +3472,31 @@ FUNCTION SwLedLook% (found%, az!, el!)
     SwElevationPeak az!, el!
     found% = Sweep.Top - Sweep.FloorBefore >= Setting.MinSignal / SWELEVSHARE
 END FUNCTION
+
+' The LEDs' own light where the hand stands, in counts (AdcReadSync%: the
+' LEDs on, the mean of SWLEDBLOCKS readings' conversions, then off, the
+' mean again; the LEDs are lit again afterwards).  A clipped reading still
+' tells the LEDs' light apart.
+FUNCTION SwSyncRead% (sensed!)
+    DIM status%
+    status% = AdcReadSync%(Setting.Leds, SWLEDBLOCKS * Sweep.BlockReads, sensed!)
+    IF status% = ADCOK OR status% = ADCOVERLOAD THEN
+        SwSyncRead% = SwLight%(Setting.Leds)
+    ELSE
+        SwMessageText = AdcMessage$
+        SwSyncRead% = SWSENSORFAIL
+    END IF
+END FUNCTION
+
+' Keeps a row's rise that a bright room's drift test did not keep, if it
+' is this search's highest so far, for SwLedLook% (SwInit forgets it).
+SUB SwDoubt (rise!, az!, el!)
+    IF Sweep.Doubted AND rise! <= Sweep.DoubtRise THEN EXIT SUB
+    Sweep.Doubted = -1
+    Sweep.DoubtRise = rise!
+    Sweep.DoubtAz = az!
+    Sweep.DoubtEl = el!
+END SUB
 
 ' One climb sweep: to the start pose, then a single sampled segment to the
 ' end pose.  Returns the peak's pose in az!, el!.
@@ -3890,6 +3925,8 @@ FUNCTION SwRowPeak% (fromStart%, az!, el!, margin!)
     IF seen% AND (Sweep.TopAt <= edge% OR Sweep.TopAt > Sweep.Count - edge%) THEN drift% = 0
     IF drift% THEN
         seen% = SwTrendPeak%(az!, el!, Setting.MinSignal / SWDRIFTFAINT)
+        ' A rise not kept may still be the point's: the last look asks.
+        IF NOT seen% THEN SwDoubt rise!, az!, el!
     ELSEIF NOT seen% THEN
         ' Not a bright room (that took the branch above).  Light rising to
         ' an end of the row curves up there, and the second look would see

@@ -107,6 +107,39 @@ def test_a_corner_point_hidden_in_bright_room_light_is_found_with_the_leds_switc
     assert run.verdict.success, run.verdict.text()
 
 
+def test_a_rise_the_bright_rooms_drift_test_did_not_keep_is_asked_again_with_the_leds(program):
+    """Worn bench, a point at azimuth 55, elevation -20 (the low set's,
+    master seed 405).  The second row passed 8 degrees above it and rose by
+    78 counts, but in the bright room a rise below SWDRIFTRISE * MINSIGNAL
+    is left to the detrended second look, which did not keep it: the
+    room light's own humps along a row look the same.  The search parked
+    after its rows (54.7 s), its last look with the LEDs switched off and
+    on taken where the third row ended, far from the point.  Now that look,
+    finding nothing there, is taken again at the highest rise a row did not
+    keep; the LEDs' light stands out there, and the elevation sweep and the
+    climb follow."""
+    run = search_at(program, "worn", 405, shell_point(55.0, -20.0))
+    assert run.verdict.success, run.verdict.text()
+    shown = phases(run)
+    look = shown.index("first light: LEDs on and off")
+    assert shown[look + 1:look + 3] == ["first light: LEDs at row's rise", "first light: elevation sweep"]
+
+
+def test_no_signal_in_a_bright_room_ends_parked_after_the_last_looks(program):
+    """Every LED dead in the bright room: the rows' rises are the room
+    light's, the last looks with the LEDs switched (where the last row
+    ended, then at the highest rise a row did not keep) see nothing, and
+    the search parks without claiming a point."""
+    run = run_on_bench(program, scenario({"leds": {"dead": [1, 2, 3, 4]},
+                                          "room": load_profile("bright-flicker").raw["room"]}))
+    assert run.result.status == "ended", run.result.message
+    assert "TARGET FOUND" not in run.transcript
+    assert "no light found" in run.transcript
+    assert phases(run)[-2:] == ["first light: LEDs on and off", "first light: LEDs at row's rise"]
+    assert run.verdict.violations == []
+    assert run.verdict.hand_in[2] > 5.0
+
+
 def test_leds_that_die_during_the_climb_are_not_claimed_found(program):
     """All four LEDs die 22.5 s into the run, just after the climb's first
     shell has confirmed the light (nominal bench, azimuth 20, elevation
