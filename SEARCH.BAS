@@ -323,6 +323,7 @@ DECLARE FUNCTION SwFirstLight% (row%, found%, az!, el!)
 DECLARE FUNCTION SwGoTo% (az!, el!, radius!)
 DECLARE FUNCTION SwLedCount% (pattern%)
 DECLARE FUNCTION SwLedLook% (found%, az!, el!)
+DECLARE FUNCTION SwLedRow% (sensed!)
 DECLARE FUNCTION SwLight% (pattern%)
 DECLARE FUNCTION SwLine% (fromAz!, fromEl!, toAz!, toEl!, radius!, sp%, az!, el!)
 DECLARE FUNCTION SwLook% (peakAz!, el!, highEl!, lowEl!, looked%, above%)
@@ -853,6 +854,9 @@ CONST SWROWS = 3
 ' The last look before the search gives up (SwLedLook%): each level of
 ' its synchronous read is the mean of this many readings' conversions.
 CONST SWLEDBLOCKS = 8
+' Its last resort: this many synchronous reads spread over the region's
+' azimuths along the high row (SwLedRow%).
+CONST SWROWLOOKS = 5
 ' A row's faintest rise worth an elevation sweep: MINSIGNAL over this.
 CONST SWFAINTSHARE = 4
 ' The rise an elevation sweep must see: MINSIGNAL over this.
@@ -3444,7 +3448,8 @@ END FUNCTION
 ' its drift test did not keep (SwDoubt), the hand goes to the highest
 ' such rise and asks again: a point's bump and the room light's humps
 ' look alike along a row, but only the point's goes out with the LEDs.
-' Once the read reaches the bar, an elevation sweep from the top there
+' Short of the bar still, SwLedRow% reads along the high row.  Once a
+' read reaches the bar, an elevation sweep from the top there
 ' follows, as after a row; found% is true when it saw the light rise.
 ' The LEDs' light being known for theirs, the climb then asks its first
 ' shell for half of MINSIGNAL (SWELEVSHARE), as first light's elevation
@@ -3460,6 +3465,7 @@ FUNCTION SwLedLook% (found%, az!, el!)
         status% = SwGoTo%(Sweep.DoubtAz, Sweep.DoubtEl, Setting.ScanRadius)
         IF status% = ROBOK THEN status% = SwSyncRead%(sensed!)
     END IF
+    IF status% = ROBOK AND sensed! < Setting.MinSignal / SWFAINTSHARE THEN status% = SwLedRow%(sensed!)
     SwLedLook% = status%
     IF status% <> ROBOK OR sensed! < Setting.MinSignal / SWFAINTSHARE THEN EXIT FUNCTION
     az! = SkClamp!(Sweep.Az, -Setting.AzLimit, Setting.AzLimit)
@@ -3471,6 +3477,37 @@ FUNCTION SwLedLook% (found%, az!, el!)
     IF status% <> ROBOK THEN EXIT FUNCTION
     SwElevationPeak az!, el!
     found% = Sweep.Top - Sweep.FloorBefore >= Setting.MinSignal / SWELEVSHARE
+END FUNCTION
+
+' The last resort before the search parks: SWROWLOOKS synchronous reads
+' along the high row (SWROWHIGH), each in the middle of its share of the
+' region's azimuths (-64, -32, 0, 32 and 64 degrees for AZLIMIT 80), the
+' end nearer the hand first.  No point is more than 16 degrees of
+' azimuth from a look, and one 10 degrees above the row still lights the
+' cell 20 degrees to its side (the worn bench: 14 lux at its azimuth,
+' 9-10 lux 20-25 degrees off, an image in a mirror included), so a look
+' falls on the light that the room light's humps along the row hid.
+' The hand ends at the best look's azimuth, moved towards the better of
+' its neighbours by the parabola through the three (SkPeakIndex! with no
+' smoothing); sensed! is the best look's light.
+FUNCTION SwLedRow% (sensed!)
+    DIM status%, k%, rowEl!, stepAz!, az!, lights!(SWROWLOOKS - 1)
+    SwShow "first light: LEDs along row" + STR$(SWROWS)
+    rowEl! = SkClamp!(SWROWHIGH, SkLowestElevation!(Setting.Reach, Setting.MinHeight, KINSHOULDERHEIGHT), Setting.ElMax)
+    stepAz! = 2 * Setting.AzLimit / SWROWLOOKS
+    IF Sweep.Az > 0 THEN stepAz! = -stepAz!
+    FOR k% = 0 TO SWROWLOOKS - 1
+        az! = -SGN(stepAz!) * Setting.AzLimit + (k% + .5) * stepAz!
+        status% = SwGoTo%(az!, rowEl!, Setting.ScanRadius)
+        IF status% = ROBOK THEN status% = SwSyncRead%(lights!(k%))
+        IF status% <> ROBOK THEN
+            SwLedRow% = status%
+            EXIT FUNCTION
+        END IF
+        IF k% = 0 OR lights!(k%) > sensed! THEN sensed! = lights!(k%)
+    NEXT
+    az! = -SGN(stepAz!) * Setting.AzLimit + (SkPeakIndex!(lights!(), 0, SWROWLOOKS - 1, 0) + .5) * stepAz!
+    SwLedRow% = SwGoTo%(az!, rowEl!, Setting.ScanRadius)
 END FUNCTION
 
 ' The LEDs' own light where the hand stands, in counts (AdcReadSync%: the

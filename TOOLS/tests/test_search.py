@@ -128,16 +128,36 @@ def test_a_rise_the_bright_rooms_drift_test_did_not_keep_is_asked_again_with_the
 def test_no_signal_in_a_bright_room_ends_parked_after_the_last_looks(program):
     """Every LED dead in the bright room: the rows' rises are the room
     light's, the last looks with the LEDs switched (where the last row
-    ended, then at the highest rise a row did not keep) see nothing, and
-    the search parks without claiming a point."""
+    ended, at the highest rise a row did not keep, then at five azimuths
+    along the high row) see nothing, and the search parks without claiming
+    a point."""
     run = run_on_bench(program, scenario({"leds": {"dead": [1, 2, 3, 4]},
                                           "room": load_profile("bright-flicker").raw["room"]}))
     assert run.result.status == "ended", run.result.message
     assert "TARGET FOUND" not in run.transcript
     assert "no light found" in run.transcript
-    assert phases(run)[-2:] == ["first light: LEDs on and off", "first light: LEDs at row's rise"]
+    assert phases(run)[-3:] == ["first light: LEDs on and off", "first light: LEDs at row's rise",
+                                "first light: LEDs along row 3"]
     assert run.verdict.violations == []
     assert run.verdict.hand_in[2] > 5.0
+
+
+def test_a_point_above_the_high_row_that_no_row_kept_is_found_by_the_leds_along_it(program):
+    """Worn bench, a point at azimuth -70, elevation 60 (the high set's,
+    master seed 314).  Along the high row (elevation 50) the worn LEDs
+    add 9-14 lux to 60-135 of flickering room light, and the row took a
+    room light hump at azimuth -43 for the peak; the elevation sweep there
+    found nothing, nor did the synchronous reads where it ended and at a
+    rise of the second row, and the search parked (90.6 s).  Now five
+    synchronous reads along the high row follow, the best at azimuth -64,
+    and the elevation sweep and the climb from there end on the point
+    (117 s)."""
+    run = search_at(program, "worn", 314, shell_point(-70.0, 60.0))
+    assert run.verdict.success, run.verdict.text()
+    shown = phases(run)
+    look = shown.index("first light: LEDs along row 3")
+    assert shown[look + 1] == "first light: elevation sweep"
+    assert shown[look - 2:look] == ["first light: LEDs on and off", "first light: LEDs at row's rise"]
 
 
 def test_leds_that_die_during_the_climb_are_not_claimed_found(program):
