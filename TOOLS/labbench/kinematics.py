@@ -162,12 +162,7 @@ def pointing_between(a: Sequence[float], b: Sequence[float], f: float,
     """``pointing`` for the registers ``a + f * (b - a)`` (a move's state at
     fraction ``f`` of a segment), converted to angles in the same pass: the
     same numbers as ``pointing(registers_to_angles(...))``, without the lists."""
-    s, p0 = geometry.steps_per_radian, geometry.home_offsets
-    return _tip_and_axis((a[0] + f * (b[0] - a[0]) + p0[0]) / s[0],
-                         (a[1] + f * (b[1] - a[1]) + p0[1]) / s[1],
-                         (a[2] + f * (b[2] - a[2]) + p0[2]) / s[2],
-                         (a[3] + f * (b[3] - a[3]) + p0[3]) / s[3],
-                         (a[4] + f * (b[4] - a[4]) + p0[4]) / s[4], geometry)
+    return _tip_and_axis(*_angles_between(a, b, f, geometry), geometry)
 
 
 def hand_between(a: Sequence[float], b: Sequence[float], f: float,
@@ -175,27 +170,34 @@ def hand_between(a: Sequence[float], b: Sequence[float], f: float,
     """``forward``'s tip, axis and up for the registers ``a + f * (b - a)``,
     the same numbers, without the frame's other parts: what the optics ask
     of the arm at every reading when the LEDs ride on the hand."""
+    base, shoulder, elbow, right, left = _angles_between(a, b, f, geometry)
+    tip, axis = _tip_and_axis(base, shoulder, elbow, right, left, geometry)
+    return tip, axis, _up(base, right, left)
+
+
+def _angles_between(a: Sequence[float], b: Sequence[float], f: float,
+                    geometry: ArmGeometry) -> tuple[float, float, float, float, float]:
+    """``registers_to_angles`` of the first five registers of ``a + f * (b - a)``."""
     s, p0 = geometry.steps_per_radian, geometry.home_offsets
-    base = (a[0] + f * (b[0] - a[0]) + p0[0]) / s[0]
-    shoulder = (a[1] + f * (b[1] - a[1]) + p0[1]) / s[1]
-    elbow = (a[2] + f * (b[2] - a[2]) + p0[2]) / s[2]
-    right = (a[3] + f * (b[3] - a[3]) + p0[3]) / s[3]
-    left = (a[4] + f * (b[4] - a[4]) + p0[4]) / s[4]
+    return ((a[0] + f * (b[0] - a[0]) + p0[0]) / s[0],
+            (a[1] + f * (b[1] - a[1]) + p0[1]) / s[1],
+            (a[2] + f * (b[2] - a[2]) + p0[2]) / s[2],
+            (a[3] + f * (b[3] - a[3]) + p0[3]) / s[3],
+            (a[4] + f * (b[4] - a[4]) + p0[4]) / s[4])
+
+
+def _up(base: float, right: float, left: float) -> Vec3:
+    """``forward``'s up, operation for operation: up0 in the arm's plane,
+    turned by the roll about the axis towards axis x up0."""
     pitch, roll = 0.5 * (left + right), 0.5 * (left - right)
     c1, s1 = math.cos(base), math.sin(base)
     cp, sp = math.cos(pitch), math.sin(pitch)
-    r_elbow = geometry.upper_arm * math.cos(shoulder)
-    z_elbow = geometry.shoulder_height + geometry.upper_arm * math.sin(shoulder)
-    r_tip = r_elbow + geometry.forearm * math.cos(elbow) + geometry.hand_length * cp
-    z_tip = z_elbow + geometry.forearm * math.sin(elbow) + geometry.hand_length * sp
     ax, ay, az = cp * c1, cp * s1, sp
-    # up0 in the arm's plane, turned by the roll about the axis towards axis x up0
     ux, uy, uz = -sp * c1, -sp * s1, cp
     cr, sr = math.cos(roll), math.sin(roll)
-    return ((r_tip * c1, r_tip * s1, z_tip), (ax, ay, az),
-            (cr * ux + sr * (ay * uz - az * uy),
-             cr * uy + sr * (az * ux - ax * uz),
-             cr * uz + sr * (ax * uy - ay * ux)))
+    return (cr * ux + sr * (ay * uz - az * uy),
+            cr * uy + sr * (az * ux - ax * uz),
+            cr * uz + sr * (ax * uy - ay * ux))
 
 
 def _tip_and_axis(base: float, shoulder: float, elbow: float, right: float, left: float,

@@ -456,12 +456,9 @@ class Arm:
         cheaper, for the optics at every converter reading.  In a move, the
         interpolation of ``_state_at`` and the conversion of
         ``registers_to_angles`` in one pass; at rest, the answer given last."""
-        times = self._times
-        i = bisect.bisect_right(times, t)
-        if 0 < i < len(times) and times[i] > times[i - 1]:
-            t0 = times[i - 1]
-            return kinematics.pointing_between(self._states[i - 1], self._states[i],
-                                               (t - t0) / (times[i] - t0), self.geometry)
+        segment = self._moving_segment(t)
+        if segment is not None:
+            return kinematics.pointing_between(*segment, self.geometry)
         state = self._state_at(t)
         if state is not self._pointed_state:
             angles = kinematics.registers_to_angles(state, self.geometry)
@@ -472,18 +469,26 @@ class Arm:
     def hand_frame(self, t: float) -> tuple[Vec3, Vec3, Vec3]:
         """(fingertip, hand axis, hand up) at ``t``: ``pose(t)``'s numbers,
         cheaper, for the optics when the LEDs ride on the hand."""
-        times = self._times
-        i = bisect.bisect_right(times, t)
-        if 0 < i < len(times) and times[i] > times[i - 1]:
-            t0 = times[i - 1]
-            return kinematics.hand_between(self._states[i - 1], self._states[i],
-                                           (t - t0) / (times[i] - t0), self.geometry)
+        segment = self._moving_segment(t)
+        if segment is not None:
+            return kinematics.hand_between(*segment, self.geometry)
         state = self._state_at(t)
         if state is not self._framed_state:
             pose = self.pose(t)
             self._framed_state = state
             self._framed = (pose.tip, pose.axis, pose.up)
         return self._framed
+
+    def _moving_segment(self, t: float) -> Optional[tuple[tuple[float, ...], tuple[float, ...], float]]:
+        """(state before, state after, fraction of the way) when ``t`` falls
+        inside a segment of a move, the way ``_state_at`` interpolates it;
+        None at rest."""
+        times = self._times
+        i = bisect.bisect_right(times, t)
+        if 0 < i < len(times) and times[i] > times[i - 1]:
+            t0 = times[i - 1]
+            return self._states[i - 1], self._states[i], (t - t0) / (times[i] - t0)
+        return None
 
     # -- motion ----------------------------------------------------------------
     def move(self, t0: float, steps: Sequence[int], rate: float, *,

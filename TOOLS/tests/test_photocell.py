@@ -73,6 +73,21 @@ def test_lazy_long_gap_matches_fine_reading():
     assert abs(lazy.voltage(t) - eager.voltage(t)) < 1e-4
 
 
+def test_a_reading_is_the_divider_voltage_of_the_conductance_to_the_last_bit():
+    """voltage() writes conductance() and divider_voltage() out for speed:
+    without noise it must give their numbers exactly, across a switched
+    light (the edges) and across a gap long enough to restart from rest."""
+    light = step_light(0.5, 2.0, 30.0)
+
+    def edges(t0, t1):
+        return [t for t in (0.5, 2.0) if t0 < t < t1]
+
+    read = Photocell(quiet(), light, random.Random(0), edges)
+    reference = Photocell(quiet(), light, random.Random(0), edges)
+    for t in (0.0, 0.3, 0.5, 0.5004, 0.61, 1.999, 2.0, 2.0071, 2.4, 9.0, 9.0001):
+        assert read.voltage(t) == reference.divider_voltage(reference.conductance(t)), t
+
+
 def test_very_long_gap_costs_bounded_work():
     cell = Photocell(quiet(), lambda t: 20.0, random.Random(0))
     cell.voltage(0.0)
