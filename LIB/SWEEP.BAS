@@ -991,14 +991,14 @@ END FUNCTION
 ' its neighbours by the parabola through the three (SkPeakIndex! with no
 ' smoothing); sensed! is the best look's light.
 FUNCTION SwLedRow% (sensed!)
-    DIM status%, k%, rowEl!, stepAz!, az!, lights!(SWROWLOOKS - 1)
+    DIM status%, k%, rowEl!, stepAz!, firstAz!, lights!(SWROWLOOKS - 1)
     SwShow "first light: LEDs along row" + STR$(SWROWS)
     rowEl! = SkClamp!(SWROWHIGH, SkLowestElevation!(Setting.Reach, Setting.MinHeight, KINSHOULDERHEIGHT), Setting.ElMax)
     stepAz! = 2 * Setting.AzLimit / SWROWLOOKS
     IF Sweep.Az > 0 THEN stepAz! = -stepAz!
+    firstAz! = -SGN(stepAz!) * Setting.AzLimit + stepAz! / 2
     FOR k% = 0 TO SWROWLOOKS - 1
-        az! = -SGN(stepAz!) * Setting.AzLimit + (k% + .5) * stepAz!
-        status% = SwGoTo%(az!, rowEl!, Setting.ScanRadius)
+        status% = SwGoTo%(firstAz! + k% * stepAz!, rowEl!, Setting.ScanRadius)
         IF status% = ROBOK THEN status% = SwSyncRead%(lights!(k%))
         IF status% <> ROBOK THEN
             SwLedRow% = status%
@@ -1006,8 +1006,7 @@ FUNCTION SwLedRow% (sensed!)
         END IF
         IF k% = 0 OR lights!(k%) > sensed! THEN sensed! = lights!(k%)
     NEXT
-    az! = -SGN(stepAz!) * Setting.AzLimit + (SkPeakIndex!(lights!(), 0, SWROWLOOKS - 1, 0) + .5) * stepAz!
-    SwLedRow% = SwGoTo%(az!, rowEl!, Setting.ScanRadius)
+    SwLedRow% = SwGoTo%(firstAz! + SkPeakIndex!(lights!(), 0, SWROWLOOKS - 1, 0) * stepAz!, rowEl!, Setting.ScanRadius)
 END FUNCTION
 
 ' The LEDs' own light where the hand stands, in counts (AdcReadSync%: the
