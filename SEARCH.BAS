@@ -333,6 +333,7 @@ DECLARE FUNCTION SwPassedClean% ()
 DECLARE FUNCTION SwPassedUnder% ()
 DECLARE FUNCTION SwRiseNear! (reading!, counts!)
 DECLARE FUNCTION SwSawLight% ()
+DECLARE FUNCTION SwRowAgain% ()
 DECLARE FUNCTION SwRowPeak% (fromStart%, az!, el!, margin!)
 DECLARE FUNCTION SwRowSweep% (toAz!, rowEl!, fell%)
 DECLARE FUNCTION SwSegmentOf% (k%)
@@ -930,6 +931,8 @@ TYPE SweepRecord
     DoubtRise AS SINGLE
     DoubtAz AS SINGLE
     DoubtEl AS SINGLE
+    AtHome AS INTEGER
+    MoveStood AS INTEGER
 END TYPE
 
 DIM SHARED Sweep AS SweepRecord
@@ -3059,8 +3062,9 @@ END FUNCTION
 ' there.  found% is false when neither saw the light rise by MINSIGNAL.
 FUNCTION SwFirstLight% (row%, found%, az!, el!)
     DIM status%, lowest!, rowEl!, fromAz!, toAz!, radius!, highEl!, lowEl!, looked%, floorEl!
-    DIM seen%, margin!, fell%, passedAz!, passedEl!, passedRise!, above%
+    DIM seen%, margin!, fell%, passedAz!, passedEl!, passedRise!, above%, fromHome%
     found% = 0
+    fromHome% = row% = 1 AND Sweep.AtHome
     margin! = SWELEVMARGIN
     lowest! = SkLowestElevation!(Setting.Reach, Setting.MinHeight, KINSHOULDERHEIGHT)
     SELECT CASE row%
@@ -3081,11 +3085,12 @@ FUNCTION SwFirstLight% (row%, found%, az!, el!)
     IF row% MOD 2 = 0 THEN SWAP fromAz!, toAz!
     SwShow "first light: to row" + STR$(row%)
     SwBegin
-    IF row% = 1 THEN
+    IF fromHome% THEN
         ' From home the base turns through half its range on the way to
         ' the row's start: the sensor is read meanwhile, and a peak passed
         ' on the way (the hand rising from the table, so the room light
         ' only grows) saves the row.  Home counts as azimuth 0.
+        Sweep.AtHome = 0
         Sweep.Az = 0
         Sweep.El = rowEl!
         status% = SwMove%(fromAz!, rowEl!, Setting.ScanRadius, 0, ROBAUTOSPEED, -1)
@@ -3105,7 +3110,7 @@ FUNCTION SwFirstLight% (row%, found%, az!, el!)
         ' fallen by MINSIGNAL (Sweep.FallStop), and the move's peak is the
         ' row's.
         fell% = 0
-        IF row% = 1 AND Sweep.Dark < SWLOOKDARK AND Sweep.Top - Sweep.FloorBefore >= Setting.MinSignal THEN
+        IF fromHome% AND Sweep.Dark < SWLOOKDARK AND Sweep.Top - Sweep.FloorBefore >= Setting.MinSignal THEN
             IF Sweep.Top - Sweep.Latest >= Setting.MinSignal / SWFAINTSHARE THEN
                 passedRise! = Sweep.Top - Sweep.FloorBefore
                 SwLocate passedAz!, passedEl!
@@ -3118,6 +3123,10 @@ FUNCTION SwFirstLight% (row%, found%, az!, el!)
             EXIT FUNCTION
         END IF
         IF fell% THEN fell% = SwFellFromStart%
+    ELSE
+        ' The move from home stood for the row; if what it saw comes to
+        ' nothing, the row is swept after all (SwRowAgain%).
+        Sweep.MoveStood = -1
     END IF
     IF fell% THEN
         ' The row's light only fell from its start: the move passed the
@@ -3127,13 +3136,15 @@ FUNCTION SwFirstLight% (row%, found%, az!, el!)
         Sweep.FloorBefore = Sweep.Top - passedRise!
         seen% = -1
     ELSE
-        seen% = SwRowPeak%(row% = 1, az!, el!, margin!)
+        seen% = SwRowPeak%(fromHome%, az!, el!, margin!)
     END IF
     ' A row that stopped at a rise its peak tests then did not keep (or
     ' that a move passing a rise replaced) has not seen the rest of its
     ' azimuths: it goes on from where it stopped.
     DO WHILE NOT seen% AND ABS(Sweep.Az - toAz!) > SWEDGEDEG
         SwShow "first light: rest of row" + STR$(row%)
+        ' The row is swept now: it need not be swept again.
+        Sweep.MoveStood = 0
         status% = SwRowSweep%(toAz!, rowEl!, 0)
         IF status% <> ROBOK THEN
             SwFirstLight% = status%
@@ -3339,6 +3350,8 @@ SUB SwInit (searchStart!, blockReads%, blockSec!, dark!)
     Sweep.Dark = dark!
     Sweep.Best = 0
     Sweep.Doubted = 0
+    Sweep.AtHome = -1
+    Sweep.MoveStood = 0
     SwMessageText = ""
     SwBegin
 END SUB
@@ -3939,6 +3952,15 @@ FUNCTION SwRowSweep% (toAz!, rowEl!, fell%)
     Sweep.FaintRow = 0
 END FUNCTION
 
+' True, once, when the move from home stood for row 1 (it passed a peak,
+' so the row was not swept) and what it saw came to nothing: the rising
+' hand can put that peak far from the point's azimuth, and half of the
+' row's azimuths were never passed.  Row 1 is then swept before row 2.
+FUNCTION SwRowAgain% ()
+    SwRowAgain% = Sweep.MoveStood
+    Sweep.MoveStood = 0
+END FUNCTION
+
 ' A row's peak, into az!, el!: its most prominent reading, or in a bright
 ' room the second look's, or in a room that is not bright the light
 ' rising to an end of it (its start only when fromStart%: see
@@ -4265,6 +4287,9 @@ FUNCTION RunSearch% (started!)
         IF status% <> ROBOK THEN
             RunSearch% = status%
             EXIT FUNCTION
+        END IF
+        IF NOT found% THEN
+            IF SwRowAgain% THEN row% = row% - 1
         END IF
     LOOP UNTIL found% OR row% > SWROWS
     IF NOT found% THEN

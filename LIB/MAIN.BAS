@@ -226,6 +226,9 @@ FUNCTION RunSearch% (started!)
             RunSearch% = status%
             EXIT FUNCTION
         END IF
+        IF NOT found% THEN
+            IF SwRowAgain% THEN row% = row% - 1
+        END IF
     LOOP UNTIL found% OR row% > SWROWS
     IF NOT found% THEN
         MapNote "No signal anywhere on the shell: are the LEDs connected and facing the arm?"

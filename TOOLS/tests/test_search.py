@@ -521,6 +521,21 @@ def test_a_row_that_stops_on_a_rise_it_does_not_keep_sweeps_on_to_its_end(progra
     assert max(first_row_ends) > 85.0
 
 
+def test_row_1_is_swept_after_all_when_the_move_from_home_that_stood_for_it_misled(program):
+    """Dim bench, a point at azimuth -27.8, elevation 7.3 (master seed 2052).
+    The move from home passed it while the hand was still rising from the
+    table, and the light it read peaked 26 degrees further round (azimuth
+    -54), where the look and both elevation sweeps saw nothing.  The move
+    had stood for row 1, so the search went on to the low row, which found
+    the point 47 s in.  Row 1 is now swept after all, and finds it."""
+    run = search_at(program, "dim", 2052, shell_point(-27.8, 7.3))
+    assert run.verdict.success, run.verdict.text()
+    shown = phases(run)
+    assert shown.count("first light: to row 1") == 2
+    assert "first light: azimuth sweep 1" in shown
+    assert "first light: to row 2" not in shown
+
+
 def test_a_rise_near_the_end_of_a_bright_row_is_kept(program):
     """Worn bench, a point at azimuth -74, elevation 5.7: the first row's
     rise there lies within 25 degrees of the row's start, where the
