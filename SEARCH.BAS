@@ -4270,6 +4270,7 @@ FUNCTION RunSearch% (started!)
     ' First light row by row, until the climb confirms what a row saw;
     ' after the last row, a look with the LEDs switched off and on, whose
     ' light is known to be the LEDs', so that the climb asks less of it.
+    ' Row 1 comes twice when the move from home stood for it in vain.
     row% = 0
     DO
         row% = row% + 1
