@@ -207,9 +207,13 @@ class ReceiverParams:
         return []
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class Mirror:
-    """A reflecting plane: a point on it, its unit normal toward the bench, reflectance."""
+    """A reflecting plane: a point on it, its unit normal toward the bench, reflectance.
+
+    Mirrors compare by identity: illuminance() asks at every reading
+    whether a source's mirror is one the cell is behind, and a field-wise
+    comparison there cost about 5 % of a worn search's wall time."""
     point: Vec3
     normal: Vec3
     reflectance: float
