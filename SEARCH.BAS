@@ -3064,7 +3064,7 @@ FUNCTION SwFirstLight% (row%, found%, az!, el!)
     DIM status%, lowest!, rowEl!, fromAz!, toAz!, radius!, highEl!, lowEl!, looked%, floorEl!
     DIM seen%, margin!, fell%, passedAz!, passedEl!, passedRise!, above%, fromHome%
     found% = 0
-    fromHome% = row% = 1 AND Sweep.AtHome
+    fromHome% = (row% = 1) AND Sweep.AtHome
     margin! = SWELEVMARGIN
     lowest! = SkLowestElevation!(Setting.Reach, Setting.MinHeight, KINSHOULDERHEIGHT)
     SELECT CASE row%
