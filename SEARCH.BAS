@@ -2828,23 +2828,21 @@ SUB SwBegin
     Sweep.StepScanned = 0
 END SUB
 
-' One reading: the mean of Sweep.BlockReads conversions.  A clipped
-' conversion (the converter at the top of its range) is kept at its
-' clipped value: a plateau, whose middle SkPeakIndex! takes for the peak.
-' Any other converter failure is SWSENSORFAIL.
+' One reading: the mean of Sweep.BlockReads conversions, taken by
+' AdcReadAverage%, the loop the self-test timed (MAIN.BAS), so that they
+' last one flicker period.  A clipped conversion (the converter at the top
+' of its range) is kept at its clipped value: a plateau, whose middle
+' SkPeakIndex! takes for the peak.  Any other converter failure is
+' SWSENSORFAIL.
 FUNCTION SwBlock% (value!)
-    DIM k%, code%, status%, total&
-    FOR k% = 1 TO Sweep.BlockReads
-        status% = AdcConvert%(code%)
-        IF status% <> ADCOK AND status% <> ADCOVERLOAD THEN
-            SwMessageText = AdcMessage$
-            SwBlock% = SWSENSORFAIL
-            EXIT FUNCTION
-        END IF
-        total& = total& + code%
-    NEXT k%
-    value! = total& / Sweep.BlockReads
-    SwBlock% = ROBOK
+    DIM status%
+    status% = AdcReadAverage%(Sweep.BlockReads, value!)
+    IF status% = ADCOK OR status% = ADCOVERLOAD THEN
+        SwBlock% = ROBOK
+    ELSE
+        SwMessageText = AdcMessage$
+        SwBlock% = SWSENSORFAIL
+    END IF
 END FUNCTION
 
 ' Phase 2: from the first-light estimate (az!, el!), an azimuth sweep on
@@ -4334,7 +4332,7 @@ END FUNCTION
 ' one reading of a flicker period.  The hand is at home, looking at the
 ' table, so the lit reading shows little more than the room.
 FUNCTION SelfTest% ()
-    DIM status%, dark!, lit!, code%, count&, t0!, t1!
+    DIM status%, dark!, lit!, average!, count&, t0!, t1!
     PRINT
     PRINT "Sensor self-test:";
     status% = AdcSetInput%(0, GainCodeFor%(Setting.Gain))
@@ -4356,13 +4354,18 @@ FUNCTION SelfTest% ()
 
     ' Conversions per second: counted from one TIMER tick to the first
     ' tick RATESECONDS later, so the count is not cut by a partial tick.
+    ' They are taken in averages of TESTREADS by AdcReadAverage%, the loop
+    ' the sweeps read with (SWEEP.BAS, SwBlock%): a loop that also asked
+    ' TIMER after every conversion ran a fifth slower on the bench, and
+    ' a reading of the conversions it counted for one flicker period then
+    ' lasted only four fifths of one.
     t0! = TIMER
     DO
         t1! = TIMER
     LOOP WHILE t1! = t0!
     DO
-        status% = AdcConvert%(code%)
-        count& = count& + 1
+        status% = AdcReadAverage%(TESTREADS, average!)
+        count& = count& + TESTREADS
     LOOP WHILE ElapsedSince!(t1!) < RATESECONDS AND (status% = ADCOK OR status% = ADCOVERLOAD)
     Sensor.PerBlock = INT(count& / ElapsedSince!(t1!) / Setting.FlickerHz + .5)
     IF Sensor.PerBlock < 1 THEN Sensor.PerBlock = 1

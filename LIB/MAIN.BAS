@@ -272,7 +272,7 @@ END FUNCTION
 ' one reading of a flicker period.  The hand is at home, looking at the
 ' table, so the lit reading shows little more than the room.
 FUNCTION SelfTest% ()
-    DIM status%, dark!, lit!, code%, count&, t0!, t1!
+    DIM status%, dark!, lit!, average!, count&, t0!, t1!
     PRINT
     PRINT "Sensor self-test:";
     status% = AdcSetInput%(0, GainCodeFor%(Setting.Gain))
@@ -294,13 +294,18 @@ FUNCTION SelfTest% ()
 
     ' Conversions per second: counted from one TIMER tick to the first
     ' tick RATESECONDS later, so the count is not cut by a partial tick.
+    ' They are taken in averages of TESTREADS by AdcReadAverage%, the loop
+    ' the sweeps read with (SWEEP.BAS, SwBlock%): a loop that also asked
+    ' TIMER after every conversion ran a fifth slower on the bench, and
+    ' a reading of the conversions it counted for one flicker period then
+    ' lasted only four fifths of one.
     t0! = TIMER
     DO
         t1! = TIMER
     LOOP WHILE t1! = t0!
     DO
-        status% = AdcConvert%(code%)
-        count& = count& + 1
+        status% = AdcReadAverage%(TESTREADS, average!)
+        count& = count& + TESTREADS
     LOOP WHILE ElapsedSince!(t1!) < RATESECONDS AND (status% = ADCOK OR status% = ADCOVERLOAD)
     Sensor.PerBlock = INT(count& / ElapsedSince!(t1!) / Setting.FlickerHz + .5)
     IF Sensor.PerBlock < 1 THEN Sensor.PerBlock = 1

@@ -328,23 +328,21 @@ SUB SwBegin
     Sweep.StepScanned = 0
 END SUB
 
-' One reading: the mean of Sweep.BlockReads conversions.  A clipped
-' conversion (the converter at the top of its range) is kept at its
-' clipped value: a plateau, whose middle SkPeakIndex! takes for the peak.
-' Any other converter failure is SWSENSORFAIL.
+' One reading: the mean of Sweep.BlockReads conversions, taken by
+' AdcReadAverage%, the loop the self-test timed (MAIN.BAS), so that they
+' last one flicker period.  A clipped conversion (the converter at the top
+' of its range) is kept at its clipped value: a plateau, whose middle
+' SkPeakIndex! takes for the peak.  Any other converter failure is
+' SWSENSORFAIL.
 FUNCTION SwBlock% (value!)
-    DIM k%, code%, status%, total&
-    FOR k% = 1 TO Sweep.BlockReads
-        status% = AdcConvert%(code%)
-        IF status% <> ADCOK AND status% <> ADCOVERLOAD THEN
-            SwMessageText = AdcMessage$
-            SwBlock% = SWSENSORFAIL
-            EXIT FUNCTION
-        END IF
-        total& = total& + code%
-    NEXT k%
-    value! = total& / Sweep.BlockReads
-    SwBlock% = ROBOK
+    DIM status%
+    status% = AdcReadAverage%(Sweep.BlockReads, value!)
+    IF status% = ADCOK OR status% = ADCOVERLOAD THEN
+        SwBlock% = ROBOK
+    ELSE
+        SwMessageText = AdcMessage$
+        SwBlock% = SWSENSORFAIL
+    END IF
 END FUNCTION
 
 ' Phase 2: from the first-light estimate (az!, el!), an azimuth sweep on

@@ -108,17 +108,18 @@ def test_a_corner_point_hidden_in_bright_room_light_is_found_with_the_leds_switc
 
 
 def test_a_rise_the_bright_rooms_drift_test_did_not_keep_is_asked_again_with_the_leds(program):
-    """Worn bench, a point at azimuth 55, elevation -20 (the low set's,
-    master seed 405).  The second row passed 8 degrees above it and rose by
-    78 counts, but in the bright room a rise below SWDRIFTRISE * MINSIGNAL
-    is left to the detrended second look, which did not keep it: the
-    room light's own humps along a row look the same.  The search parked
-    after its rows (54.7 s), its last look with the LEDs switched off and
-    on taken where the third row ended, far from the point.  Now that look,
-    finding nothing there, is taken again at the highest rise a row did not
-    keep; the LEDs' light stands out there, and the elevation sweep and the
-    climb follow."""
-    run = search_at(program, "worn", 405, shell_point(55.0, -20.0))
+    """Worn bench, a point at azimuth 45, elevation -20 (master seed 405).
+    In the bright room a row's rise below SWDRIFTRISE * MINSIGNAL is left
+    to the detrended second look, and the room light's own humps along a
+    row look the same, so the rise the low row saw near the point is not
+    kept and the rows end without the point.  The last look with the LEDs
+    switched off and on, taken where the third row ended, finds nothing
+    there; it is taken again at the highest rise a row did not keep, the
+    LEDs' light stands out there, and the elevation sweep and the climb
+    follow.  (The point was at azimuth 55 until the readings were made to
+    last a whole flicker period: the low row's readings there are now
+    clean enough for the second look to keep its rise.)"""
+    run = search_at(program, "worn", 405, shell_point(45.0, -20.0))
     assert run.verdict.success, run.verdict.text()
     shown = phases(run)
     look = shown.index("first light: LEDs on and off")
@@ -717,3 +718,32 @@ def test_a_loaded_arm_lifts_with_the_base_then_turns_the_base_alone(program):
     unloaded = step_commands(search_at(program, "nominal", 3, shell_point(20.0, 18.8)))
     assert unloaded[0][1][0] == -1728 and unloaded[1][1][1:] == [0, 0, 0, 0, 0]
     assert unloaded[1][1][0] > 0
+
+
+def test_a_reading_lasts_one_flicker_period_during_the_sweeps(program):
+    """Each reading averages the conversions the self-test counted for one
+    period of the room's 120 Hz flicker.  The self-test must time them with
+    the loop the sweeps read with: timed with a TIMER call after every
+    conversion, the count made a reading last only four fifths of a period,
+    and a fifth of the flicker stayed in every reading."""
+    run = operator_search(load_profile("bright-flicker").with_overrides(
+        {"seeds": {"master": 3}, "target": {"placement": "explicit", "point": shell_point(30.0, 20.0)}}),
+        program=program, max_time=12.0)
+    per_block = int(re.search(r"(\d+) averaged per flicker period", run.transcript).group(1))
+    times = [c[0] for c in run.bench.trace.conversions if c[0] > 6.0]
+    gaps = sorted(b - a for a, b in zip(times, times[1:]))
+    pause = 2.5 * gaps[3 * len(gaps) // 4]
+    # Readings are the runs of conversions between the longer pauses of the
+    # sweep's loop (the robot's acknowledgment is polled after every one).
+    # Reading the result's low byte starts the next conversion, so a
+    # reading of N conversions shows as 2 N.
+    readings, run_of = [], [times[0]]
+    for a, b in zip(times, times[1:]):
+        if b - a > pause:
+            readings.append(run_of)
+            run_of = []
+        run_of.append(b)
+    full = [r for r in readings[1:] if len(r) == 2 * per_block]
+    assert len(full) > 200
+    lasts = sorted((r[-1] - r[0]) * len(r) / (len(r) - 1) for r in full)
+    assert lasts[len(lasts) // 2] == pytest.approx(1.0 / 120.0, rel=0.03)
