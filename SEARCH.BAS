@@ -501,9 +501,13 @@ DIM SHARED MapLevel(1 TO MAPMAXCOLS, 1 TO MAPMAXROWS) AS SINGLE
 CONST SKPI = 3.141592653589793#
 ' Readings apart that SkDetrendedPeak% and SkRemoveSteps compare when
 ' looking for a step: a lamp switched on lifts the cell within about this
-' many (its rise time, 15-40 ms, is a few readings of 7 ms or more); drift
-' and the LEDs' broad bump do not.
-CONST SKSTEPSPAN = 12
+' many (its rise time, 15-40 ms, is a few readings); drift and the LEDs'
+' broad bump do not.  A reading lasts one flicker period, and the sweep's
+' loop about 1 ms more on the bench's PC (a little more or less on a slower
+' or faster one), so 10 readings are about 0.09 s.  (It was 12 while a
+' reading lasted only four fifths of a period; 12 whole ones took steep
+' stretches of the LEDs' bump on the 13 in shell for lamps.)
+CONST SKSTEPSPAN = 10
 '==== LIB/SERLINE.BAS: module-level code ====
 
 CONST SECONDSPERDAY = 86400

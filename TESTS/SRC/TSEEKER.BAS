@@ -206,32 +206,32 @@ SUB TestProminentPeak
 END SUB
 
 ' A lamp switched on is a step: taken out, every later reading is lowered
-' by the change across SKSTEPSPAN (12) readings.  The LEDs' bump, even a
+' by the change across SKSTEPSPAN (10) readings.  The LEDs' bump, even a
 ' narrow one, rises and falls again and is left as it was.
 SUB TestRemoveSteps
     DIM v!(1 TO LONGSAMPLES), k%, steps%, p!
     ' Room light drifting down half a count a reading, a lamp adding 100
-    ' from reading 60 on.  The change across 12 readings is first whole
-    ' at reading 60; the step is measured from reading 48 to reading 84,
-    ' 24 after it, so it includes 36 readings of the drift: 100 - 18 = 82,
-    ' taken off readings 84 to 120 (the last: 1000 - 60 + 100 - 82 = 958);
-    ' readings 49 to 83 take reading 48's value, 1000 - 24 = 976.
+    ' from reading 60 on.  The change across 10 readings is first whole
+    ' at reading 60; the step is measured from reading 50 to reading 80,
+    ' 20 after it, so it includes 30 readings of the drift: 100 - 15 = 85,
+    ' taken off readings 80 to 120 (the last: 1000 - 60 + 100 - 85 = 955);
+    ' readings 51 to 79 take reading 50's value, 1000 - 25 = 975.
     FOR k% = 1 TO LONGSAMPLES
         v!(k%) = 1000 - .5 * k%
         IF k% >= 60 THEN v!(k%) = v!(k%) + 100
     NEXT k%
     SkRemoveSteps v!(), 1, LONGSAMPLES, 40, steps%
     Check (steps% = 1), "one step on a slope: got" + STR$(steps%)
-    CheckNear CDBL(v!(LONGSAMPLES)), 958#, .001#, "the last reading lowered by the step"
-    CheckNear CDBL(v!(55)), 976#, .001#, "a reading within the step set to the level before it"
-    CheckNear CDBL(v!(80)), 976#, .001#, "and one in the 24 after it"
-    CheckNear CDBL(v!(84)), 976#, .001#, "the first reading lowered joins the level before"
+    CheckNear CDBL(v!(LONGSAMPLES)), 955#, .001#, "the last reading lowered by the step"
+    CheckNear CDBL(v!(55)), 975#, .001#, "a reading within the step set to the level before it"
+    CheckNear CDBL(v!(75)), 975#, .001#, "and one in the 20 after it"
+    CheckNear CDBL(v!(80)), 975#, .001#, "the first reading lowered joins the level before"
     CheckNear CDBL(v!(40)), 980#, .001#, "a reading before the step kept"
 
     ' A cell with a slow tail: of a lamp's 100 counts, 80 come at reading
     ' 60 and the other 20 evenly over the 24 readings after.  The largest
-    ' change across 12 readings is at reading 71, 80 + 20 * 11 / 24; from
-    ' reading 59 to reading 95 the step is the whole 100, so the readings
+    ' change across 10 readings is at reading 69, 80 + 20 * 9 / 24; from
+    ' reading 59 to reading 89 the step is the whole 100, so the readings
     ' after it are flat at 1000 again.
     FOR k% = 1 TO LONGSAMPLES
         v!(k%) = 1000
@@ -243,19 +243,19 @@ SUB TestRemoveSteps
     CheckNear CDBL(v!(LONGSAMPLES)), 1000#, .001#, "its tail taken out too"
 
     ' A cell whose rise is a lag of 8 readings: 1000 + 100 (1 - e^(-t/8))
-    ' from reading 60.  No 12 readings hold more than 78 of the 100, and
-    ' 21 of it still comes in the 24 readings after, so the flatness after
-    ' the jump is measured from 12 readings past it.  The largest jump is
-    ' at reading 72, the step from reading 60 to reading 96 is
-    ' 100 (1 - e^-4.5), and the last reading keeps what comes later still:
-    ' 1000 + 100 (e^-4.5 - e^-7.5) = 1001.056.
+    ' from reading 60.  No 10 readings hold more than 71 of the 100, and
+    ' 26 of it still comes in the 20 readings after, so the flatness after
+    ' the jump is measured from 10 readings past it.  The largest jump is
+    ' at reading 70, the step from reading 60 to reading 90 is
+    ' 100 (1 - e^-3.75), and the last reading keeps what comes later still:
+    ' 1000 + 100 (e^-3.75 - e^-7.5) = 1002.297.
     FOR k% = 1 TO LONGSAMPLES
         v!(k%) = 1000
         IF k% >= 60 THEN v!(k%) = 1000 + 100 * (1 - EXP(-(k% - 60) / 8))
     NEXT k%
     SkRemoveSteps v!(), 1, LONGSAMPLES, 40, steps%
     Check (steps% = 1), "a step with a lagging rise: got" + STR$(steps%)
-    CheckNear CDBL(v!(LONGSAMPLES)), 1001.056#, .001#, "nearly all of it taken out"
+    CheckNear CDBL(v!(LONGSAMPLES)), 1002.297#, .001#, "nearly all of it taken out"
     CheckNear CDBL(v!(90)), 1000#, .001#, "the readings within it at the level before"
 
     ' A broad bump of 600 (the LEDs seen in passing) and a narrow one.

@@ -108,7 +108,7 @@ def test_a_corner_point_hidden_in_bright_room_light_is_found_with_the_leds_switc
 
 
 def test_a_rise_the_bright_rooms_drift_test_did_not_keep_is_asked_again_with_the_leds(program):
-    """Worn bench, a point at azimuth 45, elevation -20 (master seed 405).
+    """Worn bench, a point at azimuth 45, elevation -20 (master seed 432).
     In the bright room a row's rise below SWDRIFTRISE * MINSIGNAL is left
     to the detrended second look, and the room light's own humps along a
     row look the same, so the rise the low row saw near the point is not
@@ -116,10 +116,11 @@ def test_a_rise_the_bright_rooms_drift_test_did_not_keep_is_asked_again_with_the
     switched off and on, taken where the third row ended, finds nothing
     there; it is taken again at the highest rise a row did not keep, the
     LEDs' light stands out there, and the elevation sweep and the climb
-    follow.  (The point was at azimuth 55 until the readings were made to
-    last a whole flicker period: the low row's readings there are now
-    clean enough for the second look to keep its rise.)"""
-    run = search_at(program, "worn", 405, shell_point(45.0, -20.0))
+    follow.  (The searches this test used before, master seed 405 at
+    azimuth 55 and then at 45, no longer need that look since the readings
+    last a whole flicker period and the lamp test spans 10 of them: their
+    rows find the point.)"""
+    run = search_at(program, "worn", 432, shell_point(45.0, -20.0))
     assert run.verdict.success, run.verdict.text()
     shown = phases(run)
     look = shown.index("first light: LEDs on and off")
