@@ -123,7 +123,8 @@ CONST SWDROPSHARE = .4
 ' (Sweep.Rising).
 CONST SWRISEDROP = .25
 ' A lamp switched on after a sweep's peak is looked for up to this many
-' readings (about 0.5 s) before the top that its step made.
+' readings (about 0.65 s, at 9.2 ms a reading) before the top that its
+' step made.
 CONST SWSTEPBACK = 72
 ' Readings on each side averaged when locating a peak.
 CONST SWSMOOTH = 1
